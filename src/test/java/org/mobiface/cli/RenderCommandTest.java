@@ -26,7 +26,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.model.DefaultHead;
-import org.mobiface.emulator.gl.FaceCamera;
+import org.mobiface.core.render.FaceCamera;
 import org.mobiface.export.FfprobeReport;
 
 /**

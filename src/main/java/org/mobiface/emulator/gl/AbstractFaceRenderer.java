@@ -7,6 +7,9 @@ import java.nio.ByteOrder;
 import java.util.Objects;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.DrawList;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.LightRig;
 import org.mobiface.emulator.FrameTimings;
 import org.mobiface.emulator.FrameTimings.Stage;
 

@@ -16,6 +16,8 @@ import java.nio.FloatBuffer;
 import java.nio.ShortBuffer;
 import java.util.Objects;
 import org.mobiface.core.mesh.Mesh;
+import org.mobiface.core.render.DrawList;
+import org.mobiface.core.render.FaceCamera;
 
 /**
  * The baseline of the render benchmark: the least JOGL needs to put a mesh on an offscreen frame. A

@@ -11,6 +11,8 @@ import java.nio.IntBuffer;
 import java.util.Objects;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.LightRig;
 
 /**
  * The OpenGL ES 1.x path of the paper's handset, coded against JOGL's GL2ES1: fixed-function

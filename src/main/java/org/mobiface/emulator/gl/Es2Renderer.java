@@ -7,6 +7,10 @@ import java.nio.ByteBuffer;
 import java.nio.FloatBuffer;
 import java.util.Objects;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.DrawList;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.FaceShaders;
+import org.mobiface.core.render.LightRig;
 
 /**
  * The OpenGL ES 2.0 path, coded against JOGL's GL2ES2 (so it runs on a GLES2/3 context and on
@@ -22,62 +26,9 @@ import org.mobiface.core.mesh.MorphMesh;
  * <p>Not thread-safe: use from the thread that holds the context.
  */
 public final class Es2Renderer extends AbstractFaceRenderer<GL2ES2> implements FaceRenderer {
-    private static final String VERTEX_SHADER =
-            """
-            #version 100
-            attribute vec3 aPosition;
-            attribute vec3 aNormal;
-            attribute vec2 aTexCoord;
-            uniform mat4 uModelView;
-            uniform mat4 uProjection;
-            uniform mat3 uNormalMatrix;
-            varying vec3 vNormal;
-            varying vec2 vTexCoord;
-            void main() {
-                vNormal = uNormalMatrix * aNormal;
-                vTexCoord = aTexCoord;
-                gl_Position = uProjection * (uModelView * vec4(aPosition, 1.0));
-            }
-            """;
+    private static final String VERTEX_SHADER = FaceShaders.VERTEX;
 
-    // The sum and clamp are LightRig's formula, per fragment; ES 1.x evaluates it per vertex.
-    private static final String FRAGMENT_SHADER =
-            """
-            #version 100
-            #ifdef GL_FRAGMENT_PRECISION_HIGH
-            precision highp float;
-            #else
-            precision mediump float;
-            #endif
-            uniform sampler2D uTexture;
-            uniform vec4 uDiffuse;
-            uniform vec3 uSpecular;
-            uniform float uShininess;
-            uniform vec3 uAmbient;
-            uniform vec3 uLightDir[2];
-            uniform vec3 uHalfVector[2];
-            uniform vec3 uLightDiffuse[2];
-            uniform vec3 uLightSpecular[2];
-            uniform bool uTwoSided;
-            varying vec3 vNormal;
-            varying vec2 vTexCoord;
-            void main() {
-                vec3 n = normalize(vNormal);
-                if (uTwoSided && !gl_FrontFacing) {
-                    n = -n;
-                }
-                vec3 c = uAmbient * uDiffuse.rgb;
-                for (int i = 0; i < 2; i++) {
-                    float d = dot(n, uLightDir[i]);
-                    if (d > 0.0) {
-                        c += uLightDiffuse[i] * uDiffuse.rgb * d;
-                        float h = max(dot(n, uHalfVector[i]), 0.0);
-                        c += uLightSpecular[i] * uSpecular * pow(h, uShininess);
-                    }
-                }
-                gl_FragColor = vec4(min(c, vec3(1.0)), uDiffuse.a) * texture2D(uTexture, vTexCoord);
-            }
-            """;
+    private static final String FRAGMENT_SHADER = FaceShaders.FRAGMENT;
 
     private static final int A_POSITION = 0;
     private static final int A_NORMAL = 1;

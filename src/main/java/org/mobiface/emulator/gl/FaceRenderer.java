@@ -1,6 +1,7 @@
 package org.mobiface.emulator.gl;
 
 import com.jogamp.opengl.GL;
+import org.mobiface.core.render.FaceCamera;
 import org.mobiface.emulator.FrameTimings;
 
 /**

@@ -18,6 +18,7 @@ import java.util.Objects;
 import org.mobiface.core.mesh.FixedPointBlender;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.FaceCamera;
 import org.mobiface.emulator.FrameTimings;
 import org.mobiface.emulator.FrameTimings.Stage;
 

@@ -4,7 +4,7 @@ import com.sun.speech.freetts.ProcessException;
 import com.sun.speech.freetts.Utterance;
 import com.sun.speech.freetts.UtteranceProcessor;
 import com.sun.speech.freetts.Voice;
-import com.sun.speech.freetts.VoiceManager;
+import com.sun.speech.freetts.en.us.cmu_us_kal.KevinVoiceDirectory;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -94,18 +94,7 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         if (voice != null) {
             return;
         }
-        if (System.getProperty("freetts.voices") == null) {
-            System.setProperty("freetts.voices", VOICE_DIRECTORY);
-        }
-        Voice v = VoiceManager.getInstance().getVoice(voiceName);
-        if (v == null) {
-            throw new IllegalStateException(
-                    "FreeTTS has no voice "
-                            + voiceName
-                            + " (freetts.voices="
-                            + System.getProperty("freetts.voices")
-                            + ")");
-        }
+        Voice v = kevinVoice(voiceName);
         v.allocate();
         // Render audio on the calling thread: stop the output thread allocate() started and
         // leave the voice without a queue (Voice then outputs each utterance synchronously).
@@ -116,6 +105,20 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         v.setAudioPlayer(player);
         v.getUtteranceProcessors().add(new UtteranceKeeper());
         voice = v;
+    }
+
+    /**
+     * The voice, made by its directory class directly rather than found through {@code
+     * VoiceManager}'s discovery (a system property, a voices.txt on the class path, a scan of jar
+     * manifests): the same on every host, and the Android app's class path has no such files.
+     */
+    private static Voice kevinVoice(String name) {
+        for (Voice v : new KevinVoiceDirectory().getVoices()) {
+            if (name.equals(v.getName())) {
+                return v;
+            }
+        }
+        throw new IllegalStateException("FreeTTS's " + VOICE_DIRECTORY + " has no voice " + name);
     }
 
     /**

@@ -6,6 +6,7 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
+import org.mobiface.core.render.LightRig;
 
 /** Measurements on rendered frames for the renderer tests. */
 public final class ImageMeasures {

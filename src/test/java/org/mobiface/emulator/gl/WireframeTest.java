@@ -9,6 +9,7 @@ import org.junit.jupiter.api.parallel.Isolated;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.DrawList;
 
 /** The W key's wireframe on both pipelines, offscreen (run under xvfb-run -a). */
 @Isolated

@@ -1,4 +1,4 @@
-package org.mobiface.emulator.gl;
+package org.mobiface.core.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -14,6 +14,7 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.Mesh;
 import org.mobiface.core.mesh.MeshPart;
+import org.mobiface.emulator.gl.ProceduralHead;
 
 class DrawListTest {
     @Test

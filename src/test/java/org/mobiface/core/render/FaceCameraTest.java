@@ -1,4 +1,4 @@
-package org.mobiface.emulator.gl;
+package org.mobiface.core.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;

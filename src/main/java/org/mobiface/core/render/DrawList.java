@@ -1,5 +1,6 @@
-package org.mobiface.emulator.gl;
+package org.mobiface.core.render;
 
+import java.nio.Buffer;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.ShortBuffer;
@@ -23,18 +24,66 @@ import org.mobiface.core.mesh.TextureImage;
  * two-faced. A closed part with inconsistent winding would lose faces; the model loaders are
  * expected to orient triangles counter-clockwise seen from outside, as {@code MeshPart} documents.
  *
+ * <p>In the core because every host draws from it: the desktop's JOGL renderers and the Android
+ * app's GLSurfaceView renderers issue their draw calls over the same ranges, in the same order.
+ *
  * <p>Immutable after construction; the index buffer is read-only to callers by convention.
+ * Thread-safe to read.
  */
-final class DrawList {
-    /** One part to draw: indices [first, first + count) of {@link #indices()}. */
-    record Range(
-            String part, Material material, int textureSlot, int first, int count, boolean cull) {}
+public final class DrawList {
+    /** One part to draw: indices [first, first + count) of {@link #indices()}. Immutable. */
+    public static final class Range {
+        private final String part;
+        private final Material material;
+        private final int textureSlot;
+        private final int first;
+        private final int count;
+        private final boolean cull;
+
+        Range(String part, Material material, int textureSlot, int first, int count, boolean cull) {
+            this.part = part;
+            this.material = material;
+            this.textureSlot = textureSlot;
+            this.first = first;
+            this.count = count;
+            this.cull = cull;
+        }
+
+        /** The part's name in the mesh. */
+        public String part() {
+            return part;
+        }
+
+        public Material material() {
+            return material;
+        }
+
+        /** Index into {@link #textureNames()}, or -1 for an untextured part (drawn on white). */
+        public int textureSlot() {
+            return textureSlot;
+        }
+
+        /** First index of the part in {@link #indices()}. */
+        public int first() {
+            return first;
+        }
+
+        /** Number of indices (three per triangle). */
+        public int count() {
+            return count;
+        }
+
+        /** Whether back faces may be culled (the part is closed). */
+        public boolean cull() {
+            return cull;
+        }
+    }
 
     private final ShortBuffer indices;
     private final Range[] ranges;
     private final String[] textureNames;
 
-    DrawList(Mesh mesh) {
+    public DrawList(Mesh mesh) {
         if (mesh.vertexCount() > 65536) {
             throw InvalidInputException.inField(
                     "model",
@@ -76,27 +125,29 @@ final class DrawList {
             ranges[i] = new Range(p.name(), m, slot, first, p.indexCount(), isClosed(p, weld));
             first += p.indexCount();
         }
-        indices.flip();
+        ((Buffer) indices).flip(); // Buffer.flip(): ShortBuffer.flip() is newer than Android 26
         textureNames = names.toArray(new String[0]);
     }
 
-    ShortBuffer indices() {
+    /** All parts' indices, unsigned shorts, direct and in native order. */
+    public ShortBuffer indices() {
         return indices;
     }
 
-    Range[] ranges() {
+    /** The parts in drawing order. The array is shared: do not change it. */
+    public Range[] ranges() {
         return ranges;
     }
 
     /** The distinct textures the parts use, by slot. */
-    String[] textureNames() {
+    public String[] textureNames() {
         return textureNames.clone();
     }
 
     /**
      * The textures of {@link #textureNames()}, by slot, taken from the mesh the list was made of.
      */
-    TextureImage[] textureImages(Mesh mesh) {
+    public TextureImage[] textureImages(Mesh mesh) {
         TextureImage[] images = new TextureImage[textureNames.length];
         for (int i = 0; i < images.length; i++) {
             images[i] = mesh.textures().get(textureNames[i]);
@@ -152,7 +203,7 @@ final class DrawList {
      * GL_LINES} (the wireframe view). Edges are distinct by vertex index, not welded by position,
      * so a UV seam is drawn twice over itself; harmless. Built on each call: callers keep it.
      */
-    ShortBuffer lineIndices() {
+    public ShortBuffer lineIndices() {
         java.util.LinkedHashSet<Long> edges = new java.util.LinkedHashSet<>();
         for (int t = 0; t + 2 < indices.limit(); t += 3) {
             int a = indices.get(t) & 0xFFFF;
@@ -169,7 +220,7 @@ final class DrawList {
         for (long e : edges) {
             lines.put((short) (e >>> 32)).put((short) e);
         }
-        lines.flip();
+        ((Buffer) lines).flip();
         return lines;
     }
 

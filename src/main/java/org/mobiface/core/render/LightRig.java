@@ -1,4 +1,4 @@
-package org.mobiface.emulator.gl;
+package org.mobiface.core.render;
 
 /**
  * The one light model both renderers implement, so the ES 1.x (per-vertex, fixed function) and ES
@@ -12,34 +12,35 @@ package org.mobiface.emulator.gl;
  *   colour = clamp(ambient·md + Σ_lights (Ld·md·max(N·L,0) + [N·L > 0]·Ls·ms·max(N·H,0)^shininess)) × texture
  * </pre>
  *
- * Constants only; thread-safe.
+ * In the core so that every host (the desktop's JOGL renderers, the Android app's) lights a pose
+ * the same way. Constants only; thread-safe (the arrays are shared: read them, never write).
  */
-final class LightRig {
+public final class LightRig {
     private LightRig() {}
 
-    static final int LIGHTS = 2;
+    public static final int LIGHTS = 2;
 
     /** Scene ambient (GL_LIGHT_MODEL_AMBIENT), times the material's diffuse colour. */
-    static final float[] AMBIENT = {0.22f, 0.22f, 0.24f};
+    public static final float[] AMBIENT = {0.22f, 0.22f, 0.24f};
 
     /** Unit directions towards each light, eye space, 3 per light. */
-    static final float[] DIRECTIONS =
+    public static final float[] DIRECTIONS =
             normalizeEach(new float[] {-0.45f, 0.55f, 0.70f, 0.85f, 0.05f, 0.50f});
 
     /** Diffuse intensity of each light, RGB per light. */
-    static final float[] DIFFUSE = {0.80f, 0.78f, 0.74f, 0.22f, 0.24f, 0.28f};
+    public static final float[] DIFFUSE = {0.80f, 0.78f, 0.74f, 0.22f, 0.24f, 0.28f};
 
     /** Specular intensity of each light, RGB per light: the fill makes no highlight. */
-    static final float[] SPECULAR = {0.45f, 0.45f, 0.45f, 0f, 0f, 0f};
+    public static final float[] SPECULAR = {0.45f, 0.45f, 0.45f, 0f, 0f, 0f};
 
     /**
      * Clear colour, RGBA: a muted blue, far in hue from skin in shadow, so silhouettes stay
      * readable (and measurable) where the face is lit only by the ambient term.
      */
-    static final float[] BACKGROUND = {0.30f, 0.36f, 0.46f, 1f};
+    public static final float[] BACKGROUND = {0.30f, 0.36f, 0.46f, 1f};
 
     /** Half vectors for a viewer at infinity along +Z, 3 per light. */
-    static final float[] HALF_VECTORS = halfVectors();
+    public static final float[] HALF_VECTORS = halfVectors();
 
     private static float[] normalizeEach(float[] v) {
         for (int i = 0; i < v.length; i += 3) {
@@ -60,7 +61,7 @@ final class LightRig {
     }
 
     /** The background as 0xAARRGGBB, for tests and image compositing. */
-    static int backgroundArgb() {
+    public static int backgroundArgb() {
         int r = Math.round(BACKGROUND[0] * 255);
         int g = Math.round(BACKGROUND[1] * 255);
         int b = Math.round(BACKGROUND[2] * 255);

@@ -1,4 +1,4 @@
-package org.mobiface.emulator.gl;
+package org.mobiface.core.render;
 
 /**
  * The camera both renderers share: a perspective view that frames a model from its bounding box,
