@@ -21,6 +21,7 @@
     <junit.version>5.14.5</junit.version>
     <archunit.version>1.4.1</archunit.version>
     <jmh.version>1.37</jmh.version>
+    <skipTests>false</skipTests>
     <!-- Natives of the platform the build runs on; the launcher and CI are linux-amd64. -->
     <jogl.natives>natives-linux-amd64</jogl.natives>
   </properties>
@@ -301,6 +302,34 @@
             <configuration>
               <includeScope>runtime</includeScope>
               <outputDirectory>${project.build.directory}/lib</outputDirectory>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- The Android app (android/pom.xml), a second host of the core: built to target/mobiface.apk,
+           its host code tested under Robolectric and the APK checked with the Android tools, in
+           this build's verify phase (it needs the jars package made). Its own Maven build, because
+           Robolectric's and the Android stubs' class path must not meet the desktop tests'. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.5.0</version>
+        <executions>
+          <execution>
+            <id>android</id>
+            <phase>verify</phase>
+            <goals>
+              <goal>exec</goal>
+            </goals>
+            <configuration>
+              <skip>${skipTests}</skip>
+              <executable>${maven.home}/bin/mvn</executable>
+              <arguments>
+                <argument>-B</argument>
+                <argument>-f</argument>
+                <argument>${project.basedir}/android/pom.xml</argument>
+                <argument>verify</argument>
+              </arguments>
             </configuration>
           </execution>
         </executions>

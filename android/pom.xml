@@ -270,11 +270,8 @@
         <configuration>
           <argLine>-Xmx2g -Djava.awt.headless=true</argLine>
           <trimStackTrace>false</trimStackTrace>
-          <!-- Robolectric supplies the framework; the compile-time stubs would shadow it. -->
-          <classpathDependencyExcludes>
-            <classpathDependencyExclude>com.google.android:android</classpathDependencyExclude>
-            <classpathDependencyExclude>org.khronos:opengl-api</classpathDependencyExclude>
-          </classpathDependencyExcludes>
+          <!-- The API stubs stay on the class path (test classes name Android types); Robolectric's
+               sandbox loads android.* from its own android-all instead. -->
           <additionalClasspathElements>
             <additionalClasspathElement>${project.build.directory}/aar/monitor/classes.jar</additionalClasspathElement>
             <additionalClasspathElement>${project.build.directory}/aar/idling/classes.jar</additionalClasspathElement>
@@ -282,6 +279,8 @@
           <systemPropertyVariables>
             <mobiface.home>${project.basedir}/..</mobiface.home>
             <mobiface.apk>${mobiface.target}/mobiface.apk</mobiface.apk>
+            <mobiface.build>${project.build.directory}</mobiface.build>
+            <mobiface.measurements>${project.build.directory}/measurements</mobiface.measurements>
           </systemPropertyVariables>
         </configuration>
         <executions>
