@@ -7,6 +7,7 @@ import javax.microedition.khronos.opengles.GL10;
 import javax.microedition.khronos.opengles.GL11;
 import org.mobiface.core.mesh.FixedPointBlender;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.FaceCamera;
 import org.mobiface.core.render.LightRig;
 
 /**
@@ -21,8 +22,8 @@ import org.mobiface.core.render.LightRig;
  * <p>Not thread-safe: the GL thread only; {@link #draw} allocates nothing.
  */
 final class Es11FaceRenderer extends FaceFrameRenderer {
-    /** Distance of the lights, in model units, as on the desktop. */
-    private static final float FAR_LIGHT = 1e4f;
+    /** Each light's own ambient term: none (the scene ambient is LightRig's). */
+    private static final float[] NO_AMBIENT = {0f, 0f, 0f, 1f};
 
     private final FixedPointBlender blender;
     private final float[] fullWeights;
@@ -93,7 +94,7 @@ final class Es11FaceRenderer extends FaceFrameRenderer {
         gl.glShadeModel(GL10.GL_SMOOTH);
         // As on the desktop: the view's translation on the projection stack, the rotation alone
         // in the model-view, so both hosts load the same matrices.
-        moveTranslationToProjection(projection, view);
+        FaceCamera.moveTranslationToProjection(projection, view);
         gl.glMatrixMode(GL10.GL_PROJECTION);
         gl.glLoadMatrixf(projection, 0);
         gl.glMatrixMode(GL10.GL_MODELVIEW);
@@ -138,53 +139,22 @@ final class Es11FaceRenderer extends FaceFrameRenderer {
 
     private void lights() {
         gl.glEnable(GL10.GL_LIGHTING);
-        light[0] = LightRig.AMBIENT[0];
-        light[1] = LightRig.AMBIENT[1];
-        light[2] = LightRig.AMBIENT[2];
-        light[3] = 1f;
+        LightRig.ambient(light);
         gl.glLightModelfv(GL10.GL_LIGHT_MODEL_AMBIENT, light, 0);
         for (int i = 0; i < LightRig.LIGHTS; i++) {
             int id = GL10.GL_LIGHT0 + i;
             if (!lightsOn) {
                 gl.glEnable(id);
             }
-            set(light, LightRig.DIRECTIONS, i, 1f);
-            light[0] *= FAR_LIGHT;
-            light[1] *= FAR_LIGHT;
-            light[2] *= FAR_LIGHT;
+            LightRig.position(i, light);
             gl.glLightfv(id, GL10.GL_POSITION, light, 0);
-            set(light, LightRig.DIFFUSE, i, 1f);
+            LightRig.diffuse(i, light);
             gl.glLightfv(id, GL10.GL_DIFFUSE, light, 0);
-            set(light, LightRig.SPECULAR, i, 1f);
+            LightRig.specular(i, light);
             gl.glLightfv(id, GL10.GL_SPECULAR, light, 0);
-            light[0] = 0f;
-            light[1] = 0f;
-            light[2] = 0f;
-            light[3] = 1f;
-            gl.glLightfv(id, GL10.GL_AMBIENT, light, 0);
+            gl.glLightfv(id, GL10.GL_AMBIENT, NO_AMBIENT, 0);
         }
         lightsOn = true;
-    }
-
-    /** projection := projection · T(view's translation); view := its rotation alone. */
-    private static void moveTranslationToProjection(float[] projection, float[] view) {
-        float tx = view[12];
-        float ty = view[13];
-        float tz = view[14];
-        for (int row = 0; row < 4; row++) {
-            projection[12 + row] +=
-                    projection[row] * tx + projection[4 + row] * ty + projection[8 + row] * tz;
-        }
-        view[12] = 0f;
-        view[13] = 0f;
-        view[14] = 0f;
-    }
-
-    private static void set(float[] out, float[] table, int light, float w) {
-        out[0] = table[light * 3];
-        out[1] = table[light * 3 + 1];
-        out[2] = table[light * 3 + 2];
-        out[3] = w;
     }
 
     /** The shared calls on the current GL11. */

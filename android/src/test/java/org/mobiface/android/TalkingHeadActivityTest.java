@@ -36,12 +36,27 @@ public class TalkingHeadActivityTest {
     }
 
     @Test
-    public void handsetProfilePicksThe922TriangleLevelFromTheAssets() {
+    public void handsetProfilePicksThe922TriangleLevelFromTheAssets() throws Exception {
         TalkingHeadActivity a = Robolectric.buildActivity(TalkingHeadActivity.class).create().get();
         assertEquals(922, a.level().level);
         assertEquals(922, a.level().model.base().triangleCount());
         assertTrue(a.level().memoryBytes <= a.device().memoryBudget());
         assertEquals("the handset profile is the paper's ES 1.1 path", 1, a.renderer().glVersion());
+        Measurements.write(
+                "model.properties",
+                "level.triangles="
+                        + a.level().level
+                        + "\nlevel.vertices="
+                        + a.level().model.base().vertexCount()
+                        + "\nlevel.targets="
+                        + a.level().model.targets().size()
+                        + "\nmodel.bytes="
+                        + a.level().memoryBytes
+                        + "\nbudget.bytes="
+                        + a.device().memoryBudget()
+                        + "\nbudget.triangles="
+                        + a.device().triangleBudget()
+                        + "\n");
     }
 
     @Test

@@ -121,6 +121,27 @@ public final class FaceCamera {
         out[1] = (1 - clip[1] / clip[3]) * 0.5 * height;
     }
 
+    /**
+     * For fixed-function ES 1.x: moves the view's translation onto the projection (projection :=
+     * projection · T(view's translation)) and leaves the view its rotation alone. Clip coordinates
+     * are unchanged, and for directional light without a local viewer so is the lighting; but
+     * normals stay unit length where the model-view has no translation (JOGL's fixed-function
+     * emulation normalizes the normal as a 4-vector after the inverse-transposed model-view).
+     * Both hosts' ES 1.1 renderers load these matrices.
+     */
+    public static void moveTranslationToProjection(float[] projection, float[] view) {
+        float tx = view[12];
+        float ty = view[13];
+        float tz = view[14];
+        for (int row = 0; row < 4; row++) {
+            projection[12 + row] +=
+                    projection[row] * tx + projection[4 + row] * ty + projection[8 + row] * tz;
+        }
+        view[12] = 0f;
+        view[13] = 0f;
+        view[14] = 0f;
+    }
+
     private static void perspective(
             double tanHalf, double aspect, double near, double far, float[] m) {
         java.util.Arrays.fill(m, 0f);

@@ -42,6 +42,44 @@ public final class LightRig {
     /** Half vectors for a viewer at infinity along +Z, 3 per light. */
     public static final float[] HALF_VECTORS = halfVectors();
 
+    /**
+     * Distance of the fixed-function lights, in model units (metres for the default head): a point
+     * far along each direction rather than (x,y,z,0), because JOGL's fixed-function emulation
+     * treats every light as a point; at this distance native ES 1.x sees the same direction to
+     * within 0.01 degrees across the head (no attenuation by default).
+     */
+    public static final float FAR_LIGHT = 1e4f;
+
+    /** What {@code glLightfv} takes for light {@code i}: GL_POSITION, as above. */
+    public static void position(int i, float[] out) {
+        copy(DIRECTIONS, i, out);
+        out[0] *= FAR_LIGHT;
+        out[1] *= FAR_LIGHT;
+        out[2] *= FAR_LIGHT;
+    }
+
+    /** GL_DIFFUSE of light {@code i}, RGBA. */
+    public static void diffuse(int i, float[] out) {
+        copy(DIFFUSE, i, out);
+    }
+
+    /** GL_SPECULAR of light {@code i}, RGBA. */
+    public static void specular(int i, float[] out) {
+        copy(SPECULAR, i, out);
+    }
+
+    /** GL_LIGHT_MODEL_AMBIENT, RGBA. */
+    public static void ambient(float[] out) {
+        copy(AMBIENT, 0, out);
+    }
+
+    private static void copy(float[] table, int i, float[] out) {
+        out[0] = table[i * 3];
+        out[1] = table[i * 3 + 1];
+        out[2] = table[i * 3 + 2];
+        out[3] = 1f;
+    }
+
     private static float[] normalizeEach(float[] v) {
         for (int i = 0; i < v.length; i += 3) {
             float l = (float) Math.sqrt(v[i] * v[i] + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]);

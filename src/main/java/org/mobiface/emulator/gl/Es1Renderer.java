@@ -30,8 +30,8 @@ import org.mobiface.core.render.LightRig;
  * <p>Not thread-safe: use from the thread that holds the context.
  */
 public final class Es1Renderer extends AbstractFaceRenderer<GL2ES1> implements FaceRenderer {
-    /** Distance of the lights, in model units (metres for the default head). */
-    private static final float FAR_LIGHT = 1e4f;
+    /** Each light's own ambient term: none (the scene ambient is LightRig's). */
+    private static final float[] NO_AMBIENT = {0f, 0f, 0f, 1f};
 
     private final FixedPoseBlend blend;
     private final int[] positions;
@@ -92,7 +92,7 @@ public final class Es1Renderer extends AbstractFaceRenderer<GL2ES1> implements F
         // rotation: the same clip coordinates and, for directional light without a local viewer,
         // the same lighting; but JOGL's fixed-function emulation, which normalizes the normal as
         // a 4-vector after the inverse-transposed model-view, then keeps normals unit length.
-        moveTranslationToProjection(projection, view);
+        FaceCamera.moveTranslationToProjection(projection, view);
         gl.glMatrixMode(GLMatrixFunc.GL_PROJECTION);
         gl.glLoadMatrixf(projection, 0);
         gl.glMatrixMode(GLMatrixFunc.GL_MODELVIEW);
@@ -145,10 +145,7 @@ public final class Es1Renderer extends AbstractFaceRenderer<GL2ES1> implements F
 
     private void lights(GL2ES1 gl) {
         gl.glEnable(GLLightingFunc.GL_LIGHTING);
-        light[0] = LightRig.AMBIENT[0];
-        light[1] = LightRig.AMBIENT[1];
-        light[2] = LightRig.AMBIENT[2];
-        light[3] = 1f;
+        LightRig.ambient(light);
         gl.glLightModelfv(GL2ES1.GL_LIGHT_MODEL_AMBIENT, light, 0);
         for (int i = 0; i < LightRig.LIGHTS; i++) {
             int id = GLLightingFunc.GL_LIGHT0 + i;
@@ -156,45 +153,14 @@ public final class Es1Renderer extends AbstractFaceRenderer<GL2ES1> implements F
                 // Once: JOGL's emulation warns on stderr about enabling an enabled light.
                 gl.glEnable(id);
             }
-            // A point far along the direction, not (x,y,z,0): JOGL's fixed-function emulation
-            // treats every light as a point, and at this distance native ES 1.x sees the same
-            // direction to within 0.01 degrees across the head (no attenuation by default).
-            set(light, LightRig.DIRECTIONS, i, 1f);
-            light[0] *= FAR_LIGHT;
-            light[1] *= FAR_LIGHT;
-            light[2] *= FAR_LIGHT;
+            LightRig.position(i, light);
             gl.glLightfv(id, GLLightingFunc.GL_POSITION, light, 0);
-            set(light, LightRig.DIFFUSE, i, 1f);
+            LightRig.diffuse(i, light);
             gl.glLightfv(id, GLLightingFunc.GL_DIFFUSE, light, 0);
-            set(light, LightRig.SPECULAR, i, 1f);
+            LightRig.specular(i, light);
             gl.glLightfv(id, GLLightingFunc.GL_SPECULAR, light, 0);
-            light[0] = 0f;
-            light[1] = 0f;
-            light[2] = 0f;
-            light[3] = 1f;
-            gl.glLightfv(id, GLLightingFunc.GL_AMBIENT, light, 0);
+            gl.glLightfv(id, GLLightingFunc.GL_AMBIENT, NO_AMBIENT, 0);
         }
         lightsOn = true;
-    }
-
-    /** projection := projection · T(view's translation); view := its rotation alone. */
-    private static void moveTranslationToProjection(float[] projection, float[] view) {
-        float tx = view[12];
-        float ty = view[13];
-        float tz = view[14];
-        for (int row = 0; row < 4; row++) {
-            projection[12 + row] +=
-                    projection[row] * tx + projection[4 + row] * ty + projection[8 + row] * tz;
-        }
-        view[12] = 0f;
-        view[13] = 0f;
-        view[14] = 0f;
-    }
-
-    private static void set(float[] out, float[] table, int light, float w) {
-        out[0] = table[light * 3];
-        out[1] = table[light * 3 + 1];
-        out[2] = table[light * 3 + 2];
-        out[3] = w;
     }
 }
