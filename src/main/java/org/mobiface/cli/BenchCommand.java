@@ -16,15 +16,15 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSets;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.FrameTimings;
-import org.mobiface.emulator.FrameTimings.Stage;
-import org.mobiface.emulator.TargetBinding;
 import org.mobiface.emulator.gl.BareMeshDraw;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -286,13 +286,12 @@ final class BenchCommand implements Runnable {
             for (DeviceProfile profile : profiles) {
                 // The master on every profile, so the rows compare; bench lod covers the levels.
                 MorphMesh model = FaceModels.defaultHead();
-                TargetBinding binding = new TargetBinding(anim.targetNames(), model);
+                RiggedAnimation rig = new RiggedAnimation(anim, model);
                 boolean fixed = profile.blending() == DeviceProfile.Blending.FIXED;
                 int w = profile.screenWidth();
                 int h = profile.screenHeight();
                 for (GlApi api : new GlApi[] {GlApi.ES1, GlApi.ES2}) {
-                    float[] animWeights = new float[anim.targetCount()];
-                    float[] modelWeights = new float[binding.modelTargetCount()];
+                    float[] modelWeights = new float[rig.targetCount()];
                     BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
                     FrameTimings timings = new FrameTimings();
                     double loopMs;
@@ -300,15 +299,7 @@ final class BenchCommand implements Runnable {
                     try (OffscreenRenderer r =
                             OffscreenRenderer.open(model, api, w, h, 0.0, fixed)) {
                         gl = r.glInfo().toString();
-                        FrameRun run =
-                                new FrameRun(
-                                        anim,
-                                        binding,
-                                        animWeights,
-                                        modelWeights,
-                                        r,
-                                        image,
-                                        animFrames);
+                        FrameRun run = new FrameRun(rig, modelWeights, r, image, animFrames);
                         run.frames(warmup, null);
                         long t0 = System.nanoTime();
                         run.frames(frames, null);
@@ -360,28 +351,21 @@ final class BenchCommand implements Runnable {
             return 0;
         }
 
-        /** The loop's frame: weights at the frame's time, bound to the model, rendered. */
-        /** One configuration's frames: the animation cycled, weights routed, rendered. */
+        /** One configuration's frames: the animation cycled, bound to the model, rendered. */
         private static final class FrameRun {
-            private final FaceAnimation anim;
-            private final TargetBinding binding;
-            private final float[] animWeights;
+            private final RiggedAnimation rig;
             private final float[] modelWeights;
             private final OffscreenRenderer renderer;
             private final BufferedImage image;
             private final int animFrames;
 
             FrameRun(
-                    FaceAnimation anim,
-                    TargetBinding binding,
-                    float[] animWeights,
+                    RiggedAnimation rig,
                     float[] modelWeights,
                     OffscreenRenderer renderer,
                     BufferedImage image,
                     int animFrames) {
-                this.anim = anim;
-                this.binding = binding;
-                this.animWeights = animWeights;
+                this.rig = rig;
                 this.modelWeights = modelWeights;
                 this.renderer = renderer;
                 this.image = image;
@@ -392,8 +376,7 @@ final class BenchCommand implements Runnable {
             void frames(int n, FrameTimings timings) {
                 for (int i = 0; i < n; i++) {
                     long t0 = timings == null ? 0 : System.nanoTime();
-                    anim.evaluate(Performance.frameTime(i % animFrames, 30), animWeights);
-                    binding.apply(animWeights, modelWeights);
+                    rig.evaluate(Performance.frameTime(i % animFrames, 30), modelWeights);
                     if (timings != null) {
                         timings.add(Stage.WEIGHTS, System.nanoTime() - t0);
                     }

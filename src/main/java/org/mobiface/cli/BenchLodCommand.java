@@ -15,16 +15,15 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import org.mobiface.bench.LodStartup;
 import org.mobiface.core.InvalidInputException;
-import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.HeadLevels;
+import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.TargetBinding;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.Figure11Chart;
 import org.mobiface.export.ModelFiles;
@@ -178,18 +177,15 @@ final class BenchLodCommand implements Callable<Integer> {
 
     /** The script's model weights at the device's frame rate, as LodStartup reads them. */
     private static byte[] weights(Performance p, MorphMesh model, int fps) throws IOException {
-        FaceAnimation anim = p.animation();
-        TargetBinding binding = new TargetBinding(anim.targetNames(), model);
+        RiggedAnimation rig = new RiggedAnimation(p.animation(), model);
         int frames = Math.max(1, p.frameCount(fps));
-        float[] a = new float[anim.targetCount()];
-        float[] m = new float[binding.modelTargetCount()];
+        float[] m = new float[rig.targetCount()];
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         DataOutputStream d = new DataOutputStream(bytes);
         d.writeInt(frames);
         d.writeInt(m.length);
         for (int k = 0; k < frames; k++) {
-            anim.evaluate(Performance.frameTime(k, fps), a);
-            binding.apply(a, m);
+            rig.evaluate(Performance.frameTime(k, fps), m);
             for (float w : m) {
                 d.writeFloat(w);
             }

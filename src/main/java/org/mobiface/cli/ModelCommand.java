@@ -20,7 +20,7 @@ import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.MouthMetrics;
-import org.mobiface.core.model.TargetRoles;
+import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.export.ContactSheet;
 import org.mobiface.export.ModelFiles;

@@ -9,13 +9,12 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mobiface.core.InvalidInputException;
-import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.TargetBinding;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlUnavailableException;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -110,13 +109,10 @@ final class RenderCommand implements Callable<Integer> {
         Utterance utterance = speech.speak(parsed);
         Performance performance =
                 Performance.of(utterance, speech.visemeSet(), speech.animationOptions());
-        FaceAnimation anim = performance.animation();
-        TargetBinding binding = new TargetBinding(anim.targetNames(), model);
-        if (!binding.missing().isEmpty()) {
-            warnings.add(
-                    "the model has no target for "
-                            + String.join(", ", binding.missing())
-                            + "; those stay still");
+        RiggedAnimation rig = new RiggedAnimation(performance.animation(), model);
+        String missing = rig.warning("the face model");
+        if (missing != null) {
+            warnings.add(missing);
         }
         if (!quiet) {
             for (String w : warnings) {
@@ -164,13 +160,11 @@ final class RenderCommand implements Callable<Integer> {
             if (glInfo) {
                 System.err.println("mobiface: GL: " + renderer.glInfo());
             }
-            float[] animWeights = new float[anim.targetCount()];
-            float[] modelWeights = new float[binding.modelTargetCount()];
+            float[] modelWeights = new float[rig.targetCount()];
             BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
             byte[] rgba = new byte[w * h * 4];
             for (int k = 0; k < frames; k++) {
-                anim.evaluate(Performance.frameTime(k, fps), animWeights);
-                binding.apply(animWeights, modelWeights);
+                rig.evaluate(Performance.frameTime(k, fps), modelWeights);
                 renderer.render(modelWeights, image);
                 if (video != null) {
                     toRgba(image, rgba);

@@ -6,8 +6,10 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.FrameTimings.Stage;
+import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -83,8 +85,7 @@ public final class EmulatorSession {
     // Render thread only.
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
-    private TargetBinding binding;
-    private float[] modelWeights;
+    private RiggedAnimation rig;
     private int level = -1;
     private boolean wireframe;
     private int triangles;
@@ -230,7 +231,11 @@ public final class EmulatorSession {
         // black screen while the context is made.
         host.start();
         RenderLoop l =
-                new RenderLoop(head.clock(), head, this::renderFrame, settings.device().fpsCap());
+                new RenderLoop(
+                        head.clock(),
+                        new ModelScene(),
+                        this::renderFrame,
+                        settings.device().fpsCap());
         loop = l;
         long t0 = System.nanoTime();
         hudAt = t0;
@@ -243,19 +248,43 @@ public final class EmulatorSession {
     }
 
     /**
-     * The loop's renderer: binds, renders offscreen, shows. Render thread; no per-frame garbage.
+     * The loop's scene: the talking head's weights bound to the current level's model. A level
+     * switch (key L) happens here, before the frame's weights, so that the weights and the renderer
+     * always belong to the same model. Render thread; allocates nothing.
      */
-    private void renderFrame(float[] animationWeights, FrameTimings timings) {
-        int wantedLevel = levelWanted % levels.size();
-        if (wantedLevel != level) {
-            switchLevel(wantedLevel);
+    private final class ModelScene implements RenderLoop.Scene {
+        private final int targetCount;
+
+        ModelScene() {
+            int n = 0;
+            for (MorphMesh m : levels) {
+                n = Math.max(n, m.targets().size());
+            }
+            targetCount = n; // the longest level's; a shorter one ignores the tail
         }
+
+        @Override
+        public int targetCount() {
+            return targetCount;
+        }
+
+        @Override
+        public void weightsAt(double seconds, float[] out) {
+            int wantedLevel = levelWanted % levels.size();
+            if (wantedLevel != level) {
+                switchLevel(wantedLevel);
+            }
+            rig.evaluate(seconds, out);
+        }
+    }
+
+    /** The loop's renderer: renders offscreen, shows. Render thread; no per-frame garbage. */
+    private void renderFrame(float[] modelWeights, FrameTimings timings) {
         if (wireframeWanted != wireframe) {
             wireframe = wireframeWanted;
             renderer.setWireframe(wireframe);
         }
         long t0 = System.nanoTime();
-        binding.apply(animationWeights, modelWeights);
         BufferedImage image = images[nextImage];
         nextImage = (nextImage + 1) % images.length;
         // Blend, upload, draw and read back all happen inside render(); they are timed together.
@@ -289,11 +318,10 @@ public final class EmulatorSession {
         }
         renderer = next;
         renderer.setWireframe(wireframe);
-        binding = new TargetBinding(head.targetNames(), model);
-        modelWeights = new float[binding.modelTargetCount()];
+        rig = new RiggedAnimation(head.targetNames(), head::weightsAt, model, null);
         triangles = model.base().triangleCount();
         if (level < 0) {
-            String w = binding.warning("the face model");
+            String w = rig.warning("the face model");
             if (w != null) {
                 warnings.accept(w);
             }

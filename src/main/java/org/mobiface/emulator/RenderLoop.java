@@ -1,7 +1,8 @@
 package org.mobiface.emulator;
 
 import java.util.function.LongSupplier;
-import org.mobiface.emulator.FrameTimings.Stage;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.FrameTimings.Stage;
 
 /**
  * The GameCanvas-style loop the host owns: each tick reads the animation time from the clock, has

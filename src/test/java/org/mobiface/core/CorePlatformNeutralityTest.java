@@ -1,6 +1,7 @@
 package org.mobiface.core;
 
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
@@ -55,5 +56,13 @@ class CorePlatformNeutralityTest {
                         "org.mobiface.speech..")
                 .because("backends implement the core's interfaces, never the other way round")
                 .check(CORE);
+    }
+
+    @Test
+    void theRulesCoverEveryCorePackageIncludingTheRigAndTheApp() {
+        // A rule over classes that were not imported would pass vacuously.
+        for (String p : new String[] {"rig", "app", "mesh", "anim", "model"}) {
+            assertTrue(CORE.containPackage("org.mobiface.core." + p), p);
+        }
     }
 }

@@ -40,10 +40,26 @@ public final class FloatBlender {
      *     first
      */
     public FloatBlender(MorphMesh mesh, int maxActiveTargets) {
+        this(mesh, maxActiveTargets, null);
+    }
+
+    private FloatBlender(MorphMesh mesh, int maxActiveTargets, int[] onlyVertices) {
         this.basePositions = mesh.base().positions();
         this.baseNormals = mesh.base().normals();
-        this.targets = new SparseTargets(mesh.targets());
+        this.targets = new SparseTargets(mesh.targets(), onlyVertices);
         this.active = new ActiveTargets(targets.targetCount(), maxActiveTargets);
+    }
+
+    /**
+     * A blender that moves only the given vertices; every other vertex of the output stays at the
+     * base. The same sums, in the same order and with the same 2^−16 skip, as the full blend gives
+     * for those vertices, at a few multiply-adds per target: for measuring a handful of points (the
+     * lip points of the mouth metrics) on every frame.
+     *
+     * @param vertices the vertex indices to blend, any order
+     */
+    public static FloatBlender ofVertices(MorphMesh mesh, int[] vertices) {
+        return new FloatBlender(mesh, Integer.MAX_VALUE, vertices);
     }
 
     public int vertexCount() {

@@ -17,9 +17,27 @@ final class SparseTargets {
     final float[] normalDeltas;
 
     SparseTargets(List<MorphTarget> targets) {
+        this(targets, null);
+    }
+
+    /**
+     * @param only keep just the entries of these vertices (any order), or null for all
+     */
+    SparseTargets(List<MorphTarget> targets, int[] only) {
+        int[] keep = only == null ? null : only.clone();
+        if (keep != null) {
+            java.util.Arrays.sort(keep);
+        }
         start = new int[targets.size() + 1];
         for (int t = 0; t < targets.size(); t++) {
-            start[t + 1] = start[t] + targets.get(t).size();
+            int[] v = targets.get(t).verticesView();
+            int n = 0;
+            for (int j = 0; j < v.length; j++) {
+                if (kept(keep, v[j])) {
+                    n++;
+                }
+            }
+            start[t + 1] = start[t] + n;
         }
         int total = start[targets.size()];
         vertex3 = new int[total];
@@ -28,13 +46,19 @@ final class SparseTargets {
         for (int t = 0; t < targets.size(); t++) {
             MorphTarget mt = targets.get(t);
             int[] v = mt.verticesView();
-            for (int j = 0; j < v.length; j++) {
-                vertex3[start[t] + j] = v[j] * 3;
+            for (int j = 0, e = start[t]; j < v.length; j++) {
+                if (kept(keep, v[j])) {
+                    vertex3[e] = v[j] * 3;
+                    System.arraycopy(mt.positionDeltasView(), 3 * j, positionDeltas, 3 * e, 3);
+                    System.arraycopy(mt.normalDeltasView(), 3 * j, normalDeltas, 3 * e, 3);
+                    e++;
+                }
             }
-            System.arraycopy(
-                    mt.positionDeltasView(), 0, positionDeltas, start[t] * 3, v.length * 3);
-            System.arraycopy(mt.normalDeltasView(), 0, normalDeltas, start[t] * 3, v.length * 3);
         }
+    }
+
+    private static boolean kept(int[] sortedOnly, int vertex) {
+        return sortedOnly == null || java.util.Arrays.binarySearch(sortedOnly, vertex) >= 0;
     }
 
     int targetCount() {

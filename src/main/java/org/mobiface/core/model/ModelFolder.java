@@ -88,7 +88,7 @@ public interface ModelFolder {
      *
      * @param source name for the error message
      */
-    static byte[] readBounded(InputStream in, String source) throws IOException {
+    public static byte[] readBounded(InputStream in, String source) throws IOException {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         byte[] buf = new byte[65536];
         long total = 0;

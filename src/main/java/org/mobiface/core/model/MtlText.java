@@ -78,15 +78,16 @@ final class MtlText {
                 case "Ks" -> readColour(tok, cur.specular, source, line);
                 case "Ns" -> {
                     ObjText.need(tok.length >= 2, source, line, "'Ns' needs a value");
-                    cur.ns = Math.max(0f, Math.min(1000f, ObjText.number(tok[1], source, line)));
+                    cur.ns = Math.max(0f, Math.min(1000f, TextTokens.number(tok[1], source, line)));
                 }
                 case "d" -> {
                     ObjText.need(tok.length >= 2, source, line, "'d' needs a value");
-                    cur.diffuse[3] = unit(ObjText.number(tok[tok.length - 1], source, line));
+                    cur.diffuse[3] = unit(TextTokens.number(tok[tok.length - 1], source, line));
                 }
                 case "Tr" -> {
                     ObjText.need(tok.length >= 2, source, line, "'Tr' needs a value");
-                    cur.diffuse[3] = 1f - unit(ObjText.number(tok[tok.length - 1], source, line));
+                    cur.diffuse[3] =
+                            1f - unit(TextTokens.number(tok[tok.length - 1], source, line));
                 }
                 case "map_Kd" -> {
                     ObjText.need(tok.length >= 2, source, line, "'map_Kd' needs a file name");
@@ -111,9 +112,9 @@ final class MtlText {
     /** {@code Kd r g b} (a single value means grey); {@code spectral}/{@code xyz} forms refused. */
     private static void readColour(String[] tok, float[] into, String source, int line) {
         ObjText.need(tok.length >= 2, source, line, "'" + tok[0] + "' needs r g b");
-        float r = ObjText.number(tok[1], source, line);
-        float g = tok.length >= 4 ? ObjText.number(tok[2], source, line) : r;
-        float b = tok.length >= 4 ? ObjText.number(tok[3], source, line) : r;
+        float r = TextTokens.number(tok[1], source, line);
+        float g = tok.length >= 4 ? TextTokens.number(tok[2], source, line) : r;
+        float b = tok.length >= 4 ? TextTokens.number(tok[3], source, line) : r;
         into[0] = unit(r);
         into[1] = unit(g);
         into[2] = unit(b);

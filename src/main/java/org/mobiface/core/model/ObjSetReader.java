@@ -168,11 +168,11 @@ public final class ObjSetReader {
                         TARGET_ORDER,
                         i + 1,
                         -1,
-                        "target " + ObjText.clip(s) + " has no " + s + ".obj");
+                        "target " + TextTokens.clip(s) + " has no " + s + ".obj");
             }
             if (listed.contains(s)) {
                 throw InvalidInputException.at(
-                        TARGET_ORDER, i + 1, -1, "target " + ObjText.clip(s) + " listed twice");
+                        TARGET_ORDER, i + 1, -1, "target " + TextTokens.clip(s) + " listed twice");
             }
             listed.add(s);
         }
@@ -519,7 +519,7 @@ public final class ObjSetReader {
                         LANDMARKS,
                         i + 1,
                         -1,
-                        "feature point " + ObjText.clip(tok[0]) + " given twice");
+                        "feature point " + TextTokens.clip(tok[0]) + " given twice");
             }
             if (points.size() >= ModelLimits.MAX_FEATURE_POINTS) {
                 throw InvalidInputException.at(

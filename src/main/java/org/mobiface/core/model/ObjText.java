@@ -88,22 +88,22 @@ final class ObjText {
                 case "v" -> {
                     need(n >= 4, source, line, "'v' needs x y z");
                     o.addV(
-                            number(tok[1], source, line),
-                            number(tok[2], source, line),
-                            number(tok[3], source, line),
+                            TextTokens.number(tok[1], source, line),
+                            TextTokens.number(tok[2], source, line),
+                            TextTokens.number(tok[3], source, line),
                             line);
                 }
                 case "vt" -> {
                     need(n >= 2, source, line, "'vt' needs u [v]");
-                    float tv = n >= 3 ? number(tok[2], source, line) : 0f;
-                    o.addVt(number(tok[1], source, line), tv, line);
+                    float tv = n >= 3 ? TextTokens.number(tok[2], source, line) : 0f;
+                    o.addVt(TextTokens.number(tok[1], source, line), tv, line);
                 }
                 case "vn" -> {
                     need(n >= 4, source, line, "'vn' needs x y z");
                     o.addVn(
-                            number(tok[1], source, line),
-                            number(tok[2], source, line),
-                            number(tok[3], source, line),
+                            TextTokens.number(tok[1], source, line),
+                            TextTokens.number(tok[2], source, line),
+                            TextTokens.number(tok[3], source, line),
                             line);
                 }
                 case "f" -> {
@@ -192,40 +192,6 @@ final class ObjText {
         }
     }
 
-    /**
-     * A decimal number as OBJ writes them ({@code -1.5}, {@code 2e-3}); NaN, infinities, hex and
-     * Java's {@code f}/{@code d} suffixes are refused.
-     */
-    static float number(String t, String source, int line) {
-        int len = t.length();
-        boolean digits = false;
-        boolean ok = len > 0 && len < 64;
-        for (int i = 0; i < len && ok; i++) {
-            char c = t.charAt(i);
-            if (c >= '0' && c <= '9') {
-                digits = true;
-            } else if (!(c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')) {
-                ok = false;
-            }
-        }
-        if (ok && digits) {
-            try {
-                float f = Float.parseFloat(t);
-                if (!Float.isNaN(f) && !Float.isInfinite(f)) {
-                    return f;
-                }
-            } catch (NumberFormatException e) {
-                // fall through to the message below
-            }
-        }
-        throw InvalidInputException.at(
-                source, line, -1, "expected a finite number, got '" + clip(t) + "'");
-    }
-
-    static String clip(String t) {
-        return t.length() > 40 ? t.substring(0, 40) + "..." : t;
-    }
-
     private void addV(float x, float y, float z, int line) {
         if (vCount >= ModelLimits.MAX_VERTICES) {
             throw InvalidInputException.at(
@@ -275,7 +241,8 @@ final class ObjText {
         int s1 = t.indexOf('/');
         int s2 = s1 < 0 ? -1 : t.indexOf('/', s1 + 1);
         if (s2 >= 0 && t.indexOf('/', s2 + 1) >= 0) {
-            throw InvalidInputException.at(source, line, -1, "bad face corner '" + clip(t) + "'");
+            throw InvalidInputException.at(
+                    source, line, -1, "bad face corner '" + TextTokens.clip(t) + "'");
         }
         String a = s1 < 0 ? t : t.substring(0, s1);
         String b = s1 < 0 ? "" : (s2 < 0 ? t.substring(s1 + 1) : t.substring(s1 + 1, s2));
@@ -299,7 +266,7 @@ final class ObjText {
         }
         if (!ok) {
             throw InvalidInputException.at(
-                    source, line, -1, "bad " + what + " index '" + clip(t) + "'");
+                    source, line, -1, "bad " + what + " index '" + TextTokens.clip(t) + "'");
         }
         long i = Long.parseLong(t);
         if (i == 0) {

@@ -5,10 +5,10 @@ import java.nio.Buffer;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.Objects;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.FrameTimings;
-import org.mobiface.emulator.FrameTimings.Stage;
 
 /**
  * What {@link Es1Renderer} and {@link Es2Renderer} do the same way, over the part of GL the two ES

@@ -1,7 +1,7 @@
 package org.mobiface.emulator.gl;
 
 import com.jogamp.opengl.GL;
-import org.mobiface.emulator.FrameTimings;
+import org.mobiface.core.app.FrameTimings;
 
 /**
  * Draws one frame of a face model for given morph weights into whatever framebuffer is bound, in

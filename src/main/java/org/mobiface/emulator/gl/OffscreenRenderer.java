@@ -15,11 +15,11 @@ import java.awt.image.BufferedImage;
 import java.awt.image.DataBufferInt;
 import java.nio.ByteBuffer;
 import java.util.Objects;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.FixedPointBlender;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.FrameTimings;
-import org.mobiface.emulator.FrameTimings.Stage;
 
 /**
  * Renders a face model without a window: a JOGL offscreen auto drawable (an FBO) on the real OpenGL

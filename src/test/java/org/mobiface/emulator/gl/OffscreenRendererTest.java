@@ -156,23 +156,23 @@ class OffscreenRendererTest {
         OffscreenRenderer r = RENDERERS.get(api);
         BufferedImage normal = r.render(pose(0.6f, 0.3f));
         BufferedImage measured = new BufferedImage(W, H, BufferedImage.TYPE_INT_ARGB);
-        org.mobiface.emulator.FrameTimings t = new org.mobiface.emulator.FrameTimings();
+        org.mobiface.core.app.FrameTimings t = new org.mobiface.core.app.FrameTimings();
         for (int i = 0; i < 3; i++) {
             r.render(pose(0.6f, 0.3f), measured, t);
             t.frameDone();
         }
         assertEquals(0, ImageMeasures.changedPixels(normal, measured, 0, H), api.id());
-        for (org.mobiface.emulator.FrameTimings.Stage s :
-                new org.mobiface.emulator.FrameTimings.Stage[] {
-                    org.mobiface.emulator.FrameTimings.Stage.BLEND,
-                    org.mobiface.emulator.FrameTimings.Stage.UPLOAD,
-                    org.mobiface.emulator.FrameTimings.Stage.DRAW,
-                    org.mobiface.emulator.FrameTimings.Stage.READBACK
+        for (org.mobiface.core.app.FrameTimings.Stage s :
+                new org.mobiface.core.app.FrameTimings.Stage[] {
+                    org.mobiface.core.app.FrameTimings.Stage.BLEND,
+                    org.mobiface.core.app.FrameTimings.Stage.UPLOAD,
+                    org.mobiface.core.app.FrameTimings.Stage.DRAW,
+                    org.mobiface.core.app.FrameTimings.Stage.READBACK
                 }) {
             assertTrue(t.meanMillis(s) > 0, api.id() + ": " + s + " not counted: " + t);
         }
         // The weights are the caller's stage.
-        assertEquals(0.0, t.meanMillis(org.mobiface.emulator.FrameTimings.Stage.WEIGHTS));
+        assertEquals(0.0, t.meanMillis(org.mobiface.core.app.FrameTimings.Stage.WEIGHTS));
     }
 
     @Test

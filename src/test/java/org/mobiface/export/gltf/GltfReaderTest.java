@@ -24,8 +24,8 @@ import org.junit.jupiter.api.Test;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.core.model.TargetRoles;
 import org.mobiface.core.model.TestHeads;
+import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.export.ImageTextures;
 
 class GltfReaderTest {

@@ -1,4 +1,4 @@
-package org.mobiface.core.model;
+package org.mobiface.core.rig;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -7,11 +7,13 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.model.ModelFolder;
+import org.mobiface.core.model.TextTokens;
 
 /**
  * A table of rules that say which morph targets (with weights) play a role such as {@code joy} or
- * {@code viseme_PP}: the built-in tables under {@code org/mobiface/core/model/roles/} and the
- * user's own mapping file, both in the syntax documented at the top of {@code mobiface.roles}:
+ * {@code viseme_PP}: the built-in tables under {@code org/mobiface/core/rig/roles/} and the user's
+ * own mapping file, both in the syntax documented at the top of {@code mobiface.roles}:
  *
  * <pre>
  * joy = Smile * 0.8 + CheekRaise    # comment
@@ -125,7 +127,7 @@ public final class RoleMapping {
         String role = s.substring(0, eq).trim();
         if (!role.matches("[A-Za-z0-9_.-]{1,64}")) {
             throw InvalidInputException.at(
-                    source, line, 1, "bad role name '" + ObjText.clip(role) + "'");
+                    source, line, 1, "bad role name '" + TextTokens.clip(role) + "'");
         }
         String rhs = s.substring(eq + 1).trim();
         List<String> targets = new ArrayList<>();
@@ -188,7 +190,7 @@ public final class RoleMapping {
         if (star >= 0 && term.indexOf('"', star) < 0) {
             name = term.substring(0, star).trim();
             String w = term.substring(star + 1).trim();
-            weight = ObjText.number(w, source, line);
+            weight = TextTokens.number(w, source, line);
             if (weight < -10f || weight > 10f) {
                 throw InvalidInputException.at(
                         source, line, -1, "weight " + w + " outside -10..10");
@@ -201,7 +203,7 @@ public final class RoleMapping {
                     source,
                     line,
                     -1,
-                    "bad target name '" + ObjText.clip(name) + "' (quote names with spaces)");
+                    "bad target name '" + TextTokens.clip(name) + "' (quote names with spaces)");
         }
         if (name.isEmpty()) {
             throw InvalidInputException.at(source, line, -1, "empty target name");

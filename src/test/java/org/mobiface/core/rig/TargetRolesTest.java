@@ -1,4 +1,4 @@
-package org.mobiface.core.model;
+package org.mobiface.core.rig;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;

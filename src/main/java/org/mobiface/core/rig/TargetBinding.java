@@ -1,12 +1,10 @@
-package org.mobiface.emulator;
+package org.mobiface.core.rig;
 
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.core.model.RoleMapping;
-import org.mobiface.core.model.TargetRoles;
 
 /**
  * Routes an animation's weights (named roles such as {@code viseme3}, {@code joy}, {@code blink},

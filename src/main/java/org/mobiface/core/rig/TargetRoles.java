@@ -1,4 +1,4 @@
-package org.mobiface.core.model;
+package org.mobiface.core.rig;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -9,12 +9,13 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.mobiface.core.model.ModelFolder;
 
 /**
  * Which morph targets of a model play which animation role, so avatars named by other tools
  * animate: our names (DESIGN.md), Oculus/Ready Player Me visemes, VRM 0.x/1.0 presets and recipes
  * over ARKit's 52 blend shapes, plus a user mapping for anything else. The rules are data: the
- * commented tables under {@code org/mobiface/core/model/roles/}.
+ * commented tables under {@code org/mobiface/core/rig/roles/}.
  *
  * <p>For each role the tables are tried in order (user mapping, then {@link RoleMapping#BUILT_IN});
  * within a table its rules for the role in file order; the first rule whose targets all exist wins.
