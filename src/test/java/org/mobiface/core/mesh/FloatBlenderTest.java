@@ -128,4 +128,29 @@ class FloatBlenderTest {
         }
         return w;
     }
+
+    @Test
+    void aBlendOfSomeVerticesGivesTheFullBlendsNumbersThereAndTheBaseElsewhere() {
+        int[] some = {5, 17, 3, 200};
+        FloatBlender full = new FloatBlender(MESH);
+        FloatBlender part = FloatBlender.ofVertices(MESH, some);
+        float[] m0 = MESH.base().positionsView();
+        float[] all = new float[m0.length];
+        float[] few = new float[m0.length];
+        Random rnd = new Random(3);
+        for (int trial = 0; trial < 50; trial++) {
+            float[] w = randomWeights(rnd, MESH.targets().size());
+            w[trial % w.length] = 1f / 131072f; // below the 2^-16 skip: both leave it out
+            full.blend(w, all, null);
+            part.blend(w, few, null);
+            java.util.Arrays.sort(some);
+            for (int v = 0; v < m0.length / 3; v++) {
+                boolean listed = java.util.Arrays.binarySearch(some, v) >= 0;
+                for (int k = 0; k < 3; k++) {
+                    // Exactly equal: the same terms added in the same order.
+                    assertEquals(listed ? all[3 * v + k] : m0[3 * v + k], few[3 * v + k], 0f);
+                }
+            }
+        }
+    }
 }
