@@ -13,7 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.EmulatorSession;
 import org.mobiface.emulator.EmulatorWindow;
-import org.mobiface.emulator.TalkingHeadMidlet;
+import org.mobiface.emulator.SpeechPlayer;
 import org.mobiface.emulator.gl.BareMeshDraw;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
@@ -47,7 +47,7 @@ class LayeringTest {
                                                         DeviceProfile.class,
                                                         EmulatorSession.class,
                                                         EmulatorWindow.class,
-                                                        TalkingHeadMidlet.class,
+                                                        SpeechPlayer.class,
                                                         GlApi.class,
                                                         GlInfo.class,
                                                         GlUnavailableException.class,

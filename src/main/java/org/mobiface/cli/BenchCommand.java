@@ -1,8 +1,5 @@
 package org.mobiface.cli;
 
-import java.awt.image.BufferedImage;
-import java.io.IOException;
-import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
@@ -11,7 +8,8 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import java.util.concurrent.TimeUnit;
+import org.mobiface.bench.PipelineMeasure;
+import org.mobiface.bench.RenderMeasure;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.FaceAnimation;
@@ -19,16 +17,12 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSets;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.gl.BareMeshDraw;
 import org.mobiface.emulator.gl.GlApi;
-import org.mobiface.emulator.gl.OffscreenRenderer;
-import org.mobiface.export.TimelineWriter;
 import org.mobiface.speech.freetts.FreeTTSSynthesizer;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -58,13 +52,6 @@ final class BenchCommand implements Runnable {
     static Path home() {
         String home = System.getProperty("mobiface.home");
         return Paths.get(home == null ? "." : home);
-    }
-
-    static double median(double[] xs) {
-        double[] s = xs.clone();
-        Arrays.sort(s);
-        int n = s.length;
-        return n % 2 == 1 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
     }
 
     /** Synthesis, the rest of the pipeline as a ratio to it, and whole-process time. */
@@ -100,30 +87,23 @@ final class BenchCommand implements Runnable {
             Script script = ScriptParser.parse(text.toString(), Files.readAllBytes(text));
             int words = script.spokenText().split("\\s+").length;
 
-            long t0 = System.nanoTime();
-            FreeTTSSynthesizer synth = new FreeTTSSynthesizer(FreeTTSSynthesizer.DEFAULT_VOICE);
-            synth.allocate();
-            double allocate = (System.nanoTime() - t0) / 1e9;
-            t0 = System.nanoTime();
-            Utterance cold = synth.speak(script, null);
-            double coldSynth = (System.nanoTime() - t0) / 1e9;
-            double coldRest = restOfPipeline(cold);
-
-            double[] warmSynth = new double[runs];
-            double[] warmRest = new double[runs];
-            Utterance u = cold;
-            for (int i = 0; i < runs; i++) {
-                t0 = System.nanoTime();
-                u = synth.speak(script, null);
-                warmSynth[i] = (System.nanoTime() - t0) / 1e9;
-                warmRest[i] = restOfPipeline(u);
+            PipelineMeasure.Result r =
+                    PipelineMeasure.measure(
+                            new FreeTTSSynthesizer(FreeTTSSynthesizer.DEFAULT_VOICE), script, runs);
+            double audio = r.audioSeconds;
+            double allocate = r.allocate;
+            double coldSynth = r.coldSynthesis;
+            double coldRest = r.coldRest;
+            double ws = PipelineMeasure.median(r.warmSynthesis);
+            double wr = PipelineMeasure.median(r.warmRest);
+            Path jar = home().resolve("target/mobiface.jar");
+            Path sample = home().resolve("examples/paper.xml");
+            double[] process = null;
+            if (Files.isRegularFile(jar) && Files.isRegularFile(sample)) {
+                process = PipelineMeasure.processRuns(jar, sample, runs);
+            } else {
+                System.err.println("mobiface: no target/mobiface.jar: whole-process time skipped");
             }
-            synth.deallocate();
-            double audio = u.durationSeconds();
-            double ws = median(warmSynth);
-            double wr = median(warmRest);
-
-            double[] process = processRuns();
 
             PrintFormat out = new PrintFormat();
             out.line("| measure | value |");
@@ -146,54 +126,9 @@ final class BenchCommand implements Runnable {
                 out.line(
                         "| `mobiface timeline examples/paper.xml`, whole process (median of %d) |"
                                 + " %.3f s (min %.3f, max %.3f) |",
-                        runs, median(process), min(process), max(process));
+                        runs, PipelineMeasure.median(process), min(process), max(process));
             }
             return 0;
-        }
-
-        /** Viseme mapping, animation build, every frame's weights at 30 fps, the JSON. */
-        private static double restOfPipeline(Utterance u) throws IOException {
-            long t0 = System.nanoTime();
-            Performance p =
-                    Performance.of(
-                            u, VisemeSets.builtin(VisemeSets.DEFAULT), AnimationOptions.defaults());
-            new TimelineWriter(p, 30, null).writeJson(OutputStream.nullOutputStream(), "kevin16");
-            return (System.nanoTime() - t0) / 1e9;
-        }
-
-        private double[] processRuns() throws IOException, InterruptedException {
-            Path jar = home().resolve("target/mobiface.jar");
-            Path sample = home().resolve("examples/paper.xml");
-            if (!Files.isRegularFile(jar) || !Files.isRegularFile(sample)) {
-                System.err.println("mobiface: no target/mobiface.jar: whole-process time skipped");
-                return null;
-            }
-            double[] times = new double[runs];
-            for (int i = 0; i < runs; i++) {
-                List<String> cmd =
-                        new ArrayList<>(
-                                Arrays.asList(
-                                        Paths.get(System.getProperty("java.home"), "bin", "java")
-                                                .toString(),
-                                        "-jar",
-                                        jar.toString(),
-                                        "timeline",
-                                        sample.toString(),
-                                        "-q",
-                                        "-o",
-                                        "/dev/null"));
-                long t0 = System.nanoTime();
-                Process proc =
-                        new ProcessBuilder(cmd)
-                                .redirectOutput(ProcessBuilder.Redirect.DISCARD)
-                                .redirectError(ProcessBuilder.Redirect.INHERIT)
-                                .start();
-                if (!proc.waitFor(2, TimeUnit.MINUTES) || proc.exitValue() != 0) {
-                    throw new IllegalStateException("mobiface timeline failed in the benchmark");
-                }
-                times[i] = (System.nanoTime() - t0) / 1e9;
-            }
-            return times;
         }
 
         private static double min(double[] xs) {
@@ -286,37 +221,16 @@ final class BenchCommand implements Runnable {
             for (DeviceProfile profile : profiles) {
                 // The master on every profile, so the rows compare; bench lod covers the levels.
                 MorphMesh model = FaceModels.defaultHead();
-                RiggedAnimation rig = new RiggedAnimation(anim, model);
-                boolean fixed = profile.blending() == DeviceProfile.Blending.FIXED;
                 int w = profile.screenWidth();
                 int h = profile.screenHeight();
                 for (GlApi api : new GlApi[] {GlApi.ES1, GlApi.ES2}) {
-                    float[] modelWeights = new float[rig.targetCount()];
-                    BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
-                    FrameTimings timings = new FrameTimings();
-                    double loopMs;
-                    String gl;
-                    try (OffscreenRenderer r =
-                            OffscreenRenderer.open(model, api, w, h, 0.0, fixed)) {
-                        gl = r.glInfo().toString();
-                        FrameRun run = new FrameRun(rig, modelWeights, r, image, animFrames);
-                        run.frames(warmup, null);
-                        long t0 = System.nanoTime();
-                        run.frames(frames, null);
-                        loopMs = (System.nanoTime() - t0) / 1e6 / frames;
-                        run.frames(frames, timings);
-                    }
-                    double bareMs;
-                    try (BareMeshDraw bare = BareMeshDraw.open(model.base(), api, w, h)) {
-                        for (int i = 0; i < warmup; i++) {
-                            bare.drawFrame();
-                        }
-                        long t0 = System.nanoTime();
-                        for (int i = 0; i < frames; i++) {
-                            bare.drawFrame();
-                        }
-                        bareMs = (System.nanoTime() - t0) / 1e6 / frames;
-                    }
+                    RenderMeasure.Result r =
+                            RenderMeasure.measure(
+                                    profile, api, model, anim, animFrames, warmup, frames);
+                    FrameTimings timings = r.timings;
+                    double loopMs = r.loopMillis;
+                    double bareMs = r.bareMillis;
+                    String gl = r.glInfo;
                     out.line(
                             "| %s | %s | %dx%d | %s | %.1f | %.3f | %.3f | %.3f | %.3f | %.3f |"
                                     + " %.2f | %.2f | %.2f |",
@@ -349,43 +263,6 @@ final class BenchCommand implements Runnable {
                 out.line("GL %s", n);
             }
             return 0;
-        }
-
-        /** One configuration's frames: the animation cycled, bound to the model, rendered. */
-        private static final class FrameRun {
-            private final RiggedAnimation rig;
-            private final float[] modelWeights;
-            private final OffscreenRenderer renderer;
-            private final BufferedImage image;
-            private final int animFrames;
-
-            FrameRun(
-                    RiggedAnimation rig,
-                    float[] modelWeights,
-                    OffscreenRenderer renderer,
-                    BufferedImage image,
-                    int animFrames) {
-                this.rig = rig;
-                this.modelWeights = modelWeights;
-                this.renderer = renderer;
-                this.image = image;
-                this.animFrames = animFrames;
-            }
-
-            /** Draws n frames; with timings (the measuring mode) each stage is charged. */
-            void frames(int n, FrameTimings timings) {
-                for (int i = 0; i < n; i++) {
-                    long t0 = timings == null ? 0 : System.nanoTime();
-                    rig.evaluate(Performance.frameTime(i % animFrames, 30), modelWeights);
-                    if (timings != null) {
-                        timings.add(Stage.WEIGHTS, System.nanoTime() - t0);
-                    }
-                    renderer.render(modelWeights, image, timings);
-                    if (timings != null) {
-                        timings.frameDone();
-                    }
-                }
-            }
         }
     }
 

@@ -14,6 +14,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import org.mobiface.bench.LodStartup;
+import org.mobiface.bench.PipelineMeasure;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
@@ -144,7 +145,7 @@ final class BenchLodCommand implements Callable<Integer> {
             int n = counts.get(i);
             long bytes = BinaryModelFormat.memoryBytes(level);
             int tris = level.base().triangleCount();
-            double s = BenchCommand.median(startup[i]), f = BenchCommand.median(fps[i]);
+            double s = PipelineMeasure.median(startup[i]), f = PipelineMeasure.median(fps[i]);
             figure.add(tris, s, f, bytes);
             table.append(
                     String.format(

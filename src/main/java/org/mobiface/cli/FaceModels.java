@@ -9,8 +9,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.app.LevelChoice;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.DefaultHead;
 import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.DeviceProfile;
@@ -97,11 +97,9 @@ final class FaceModels {
             }
             return new Levels(meshes, names, k);
         }
-        for (int k = 0; k < meshes.size(); k++) {
-            MorphMesh m = meshes.get(k);
-            if (fits(m, device)) {
-                return new Levels(meshes, names, k);
-            }
+        int k = LevelChoice.largestWithin(meshes, device.triangleBudget(), device.memoryBudget());
+        if (k >= 0) {
+            return new Levels(meshes, names, k);
         }
         int last = meshes.size() - 1;
         warnings.add(
@@ -115,12 +113,6 @@ final class FaceModels {
                         + names.get(last)
                         + " triangles");
         return new Levels(meshes, names, last);
-    }
-
-    /** Whether a model is within a device's triangle and memory budgets. */
-    static boolean fits(MorphMesh m, DeviceProfile device) {
-        return m.base().triangleCount() <= device.triangleBudget()
-                && BinaryModelFormat.memoryBytes(m) <= device.memoryBudget();
     }
 
     /** The path of a shipped level inside assets/. */

@@ -1,25 +1,23 @@
 package org.mobiface.cli;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import java.util.concurrent.atomic.AtomicInteger;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.app.SpokenLines;
+import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.script.Script;
-import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.Synthesizer;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.EmulatorSession;
 import org.mobiface.emulator.EmulatorWindow;
-import org.mobiface.emulator.TalkingHeadMidlet;
+import org.mobiface.emulator.SpeechPlayer;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.GlUnavailableException;
@@ -141,23 +139,29 @@ final class SayCommand implements Callable<Integer> {
                 models.load(deviceOptions.model, profile, deviceOptions.lod, warnings);
         warnings.forEach(this::warn);
 
-        AtomicInteger badLines = new AtomicInteger();
         TalkingHeadMidlet head =
-                new TalkingHeadMidlet(
-                        set, options, TalkingHeadMidlet.speakerOrWallClock(this::warn));
+                new TalkingHeadMidlet(set, options, SpeechPlayer.speakerOrWallClock(this::warn));
         EmulatorSession.Summary summary;
+        SpokenLines input = null;
         try (Synthesizer synth = speech.newSynthesizer()) {
             synth.allocate();
             if (first != null) {
                 head.enqueue(Performance.of(synth.speak(first, null), set, options));
             }
             if (interactive) {
-                Thread input =
-                        new Thread(
-                                () -> speakLines(System.in, synth, set, options, head, badLines),
-                                "mobiface-input");
-                input.setDaemon(true); // a read blocked on a terminal must not keep the JVM up
-                input.start();
+                input =
+                        new SpokenLines(
+                                System.in,
+                                LINE_LIMIT,
+                                synth,
+                                set,
+                                options,
+                                head,
+                                this::error,
+                                this::inputFailed);
+                Thread thread = new Thread(input, "mobiface-input");
+                thread.setDaemon(true); // a read blocked on a terminal must not keep the JVM up
+                thread.start();
             } else {
                 head.endOfInput();
             }
@@ -182,14 +186,15 @@ final class SayCommand implements Callable<Integer> {
         }
         if (!quiet) {
             int spoken = head.utterancesSpoken();
+            int bad = input == null ? 0 : input.badLines();
             err.printf(
                     Locale.ROOT,
                     "mobiface: say: %d %s, %d bad %s, %d frames drawn, %d dropped, %.1f fps mean,"
                             + " %s%n",
                     spoken,
                     spoken == 1 ? "utterance" : "utterances",
-                    badLines.get(),
-                    badLines.get() == 1 ? "line" : "lines",
+                    bad,
+                    bad == 1 ? "line" : "lines",
                     summary.framesDrawn(),
                     summary.framesDropped(),
                     summary.meanFps(),
@@ -199,44 +204,16 @@ final class SayCommand implements Callable<Integer> {
         return 0;
     }
 
-    /**
-     * The interactive loop's synthesis thread: each line is parsed, spoken and queued while the one
-     * before still plays; a bad line prints its one-line error and the loop goes on.
-     */
-    private void speakLines(
-            InputStream in,
-            Synthesizer synth,
-            VisemeSet set,
-            AnimationOptions options,
-            TalkingHeadMidlet head,
-            AtomicInteger badLines) {
-        LineReader lines = new LineReader(in, LINE_LIMIT);
-        try {
-            for (byte[] line = lines.next(); line != null; line = lines.next()) {
-                String source = "stdin line " + lines.number();
-                try {
-                    if (lines.tooLong()) {
-                        throw InvalidInputException.of(
-                                source, "longer than " + LINE_LIMIT + " bytes; not spoken");
-                    }
-                    if (new String(line, StandardCharsets.UTF_8).trim().isEmpty()) {
-                        continue;
-                    }
-                    Script s = ScriptParser.parse(source, line);
-                    head.enqueue(Performance.of(synth.speak(s, null), set, options));
-                } catch (InvalidInputException e) {
-                    badLines.incrementAndGet();
-                    err.println("mobiface: " + e.getMessage());
-                    err.flush();
-                }
-            }
-        } catch (IOException e) {
-            err.println("mobiface: say: cannot read stdin: " + Main.oneLine(e.getMessage()));
-        } catch (RuntimeException e) {
-            err.println("mobiface: say: internal error: " + Main.oneLine(String.valueOf(e)));
-        } finally {
-            head.endOfInput();
-        }
+    private void error(String message) {
+        err.println("mobiface: " + message);
+        err.flush();
+    }
+
+    private void inputFailed(Exception e) {
+        error(
+                e instanceof IOException
+                        ? "say: cannot read stdin: " + Main.oneLine(e.getMessage())
+                        : "say: internal error: " + Main.oneLine(String.valueOf(e)));
     }
 
     private void warn(String message) {
@@ -263,56 +240,5 @@ final class SayCommand implements Callable<Integer> {
                         + "; "
                         + info.pipeline());
         err.flush();
-    }
-
-    /** Lines of at most a limit of bytes; the rest of a longer line is skipped. Not thread-safe. */
-    static final class LineReader {
-        private final InputStream in;
-        private final int limit;
-        private final byte[] buffer;
-        private int number;
-        private boolean tooLong;
-
-        LineReader(InputStream in, int limit) {
-            this.in = in;
-            this.limit = limit;
-            this.buffer = new byte[limit];
-        }
-
-        /** The next line without its end (\n or \r\n), or null at the end of input. */
-        byte[] next() throws IOException {
-            int n = 0;
-            boolean any = false;
-            tooLong = false;
-            int b;
-            while ((b = in.read()) >= 0) {
-                any = true;
-                if (b == '\n') {
-                    break;
-                }
-                if (n < limit) {
-                    buffer[n++] = (byte) b;
-                } else {
-                    tooLong = true;
-                }
-            }
-            if (!any) {
-                return null;
-            }
-            number++;
-            if (n > 0 && buffer[n - 1] == '\r') {
-                n--;
-            }
-            return java.util.Arrays.copyOf(buffer, n);
-        }
-
-        /** 1-based number of the line {@link #next()} returned last. */
-        int number() {
-            return number;
-        }
-
-        boolean tooLong() {
-            return tooLong;
-        }
     }
 }

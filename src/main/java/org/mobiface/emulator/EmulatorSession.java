@@ -8,8 +8,11 @@ import java.util.Objects;
 import java.util.function.Consumer;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
+import org.mobiface.core.app.MidletHost;
+import org.mobiface.core.app.RenderLoop;
+import org.mobiface.core.app.RiggedScene;
+import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -65,17 +68,15 @@ public final class EmulatorSession {
             long framesDrawn, long framesDropped, double meanFps, String glPath, GlInfo glInfo) {}
 
     private final Settings settings;
-    private final List<MorphMesh> levels;
+    private final RiggedScene scene;
     private final TalkingHeadMidlet head;
     private final MidletHost host;
     private final Consumer<GlInfo> onGlReady;
-    private final Consumer<String> warnings;
     private final boolean fixedBlend;
 
     private volatile boolean quit;
     private volatile boolean wireframeWanted;
     private volatile boolean hudOn;
-    private volatile int levelWanted;
     private volatile String note;
     private volatile long noteUntil;
     private volatile RenderLoop loop;
@@ -85,8 +86,6 @@ public final class EmulatorSession {
     // Render thread only.
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
-    private RiggedAnimation rig;
-    private int level = -1;
     private boolean wireframe;
     private int triangles;
     private final BufferedImage[] images = new BufferedImage[3];
@@ -122,19 +121,11 @@ public final class EmulatorSession {
             TalkingHeadMidlet head,
             Consumer<GlInfo> onGlReady,
             Consumer<String> warnings) {
-        if (startLevel < 0 || startLevel >= Math.max(levels.size(), 1)) {
-            throw new IllegalArgumentException("no level " + startLevel);
-        }
-        this.levelWanted = startLevel;
-        if (levels.isEmpty()) {
-            throw new IllegalArgumentException("no model");
-        }
         this.settings = settings;
-        this.levels = List.copyOf(levels);
+        this.scene = new RiggedScene(head, levels, startLevel, this::switchLevel, warnings);
         this.head = head;
         this.host = new MidletHost(head);
         this.onGlReady = onGlReady;
-        this.warnings = warnings;
         this.fixedBlend = settings.device().blending() == DeviceProfile.Blending.FIXED;
     }
 
@@ -224,18 +215,14 @@ public final class EmulatorSession {
     }
 
     private void renderUntilDone(long[] loopNanos) throws InterruptedException {
-        switchLevel(0);
+        scene.applyLevel();
         info = renderer.glInfo();
         onGlReady.accept(info);
         // The head starts speaking once GL is ready, so the first words are not spoken to a
         // black screen while the context is made.
         host.start();
         RenderLoop l =
-                new RenderLoop(
-                        head.clock(),
-                        new ModelScene(),
-                        this::renderFrame,
-                        settings.device().fpsCap());
+                new RenderLoop(head.clock(), scene, this::renderFrame, settings.device().fpsCap());
         loop = l;
         long t0 = System.nanoTime();
         hudAt = t0;
@@ -244,37 +231,6 @@ public final class EmulatorSession {
             l.run(() -> !quit && !(settings.exitWhenDone() && head.isDone()));
         } finally {
             loopNanos[0] = System.nanoTime() - t0;
-        }
-    }
-
-    /**
-     * The loop's scene: the talking head's weights bound to the current level's model. A level
-     * switch (key L) happens here, before the frame's weights, so that the weights and the renderer
-     * always belong to the same model. Render thread; allocates nothing.
-     */
-    private final class ModelScene implements RenderLoop.Scene {
-        private final int targetCount;
-
-        ModelScene() {
-            int n = 0;
-            for (MorphMesh m : levels) {
-                n = Math.max(n, m.targets().size());
-            }
-            targetCount = n; // the longest level's; a shorter one ignores the tail
-        }
-
-        @Override
-        public int targetCount() {
-            return targetCount;
-        }
-
-        @Override
-        public void weightsAt(double seconds, float[] out) {
-            int wantedLevel = levelWanted % levels.size();
-            if (wantedLevel != level) {
-                switchLevel(wantedLevel);
-            }
-            rig.evaluate(seconds, out);
         }
     }
 
@@ -307,8 +263,8 @@ public final class EmulatorSession {
         }
     }
 
-    private void switchLevel(int wanted) {
-        MorphMesh model = levels.get(wanted);
+    /** The scene's level change: a renderer for the level's model. Render thread. */
+    private void switchLevel(int wanted, MorphMesh model) {
         DeviceProfile d = settings.device();
         OffscreenRenderer next =
                 OffscreenRenderer.open(
@@ -318,15 +274,7 @@ public final class EmulatorSession {
         }
         renderer = next;
         renderer.setWireframe(wireframe);
-        rig = new RiggedAnimation(head.targetNames(), head::weightsAt, model, null);
         triangles = model.base().triangleCount();
-        if (level < 0) {
-            String w = rig.warning("the face model");
-            if (w != null) {
-                warnings.accept(w);
-            }
-        }
-        level = wanted;
     }
 
     private String glPath() {
@@ -357,8 +305,8 @@ public final class EmulatorSession {
                         settings.device().fpsCap(),
                         loop == null ? 0 : loop.framesDropped(),
                         triangles,
-                        level + 1,
-                        levels.size(),
+                        scene.level() + 1,
+                        scene.levelCount(),
                         fixedBlend ? "fixed" : "float",
                         settings.api().id() + (info == null ? "" : " " + info.profile()),
                         host.state() == MidletHost.State.PAUSED ? "  PAUSED" : "");
@@ -384,11 +332,11 @@ public final class EmulatorSession {
                 note(wireframeWanted ? "wireframe" : "filled");
             }
             case KeyEvent.VK_L -> {
-                if (levels.size() == 1) {
+                if (scene.levelCount() == 1) {
                     note("one level");
                 } else {
-                    levelWanted = (levelWanted + 1) % levels.size();
-                    note("level " + (levelWanted + 1) + " of " + levels.size());
+                    scene.requestLevel(scene.wantedLevel() + 1);
+                    note("level " + (scene.wantedLevel() + 1) + " of " + scene.levelCount());
                 }
             }
             case KeyEvent.VK_H -> {

@@ -1,51 +1,33 @@
 package org.mobiface.emulator;
 
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Consumer;
+import java.util.function.Function;
 import javax.sound.sampled.AudioFormat;
 import javax.sound.sampled.AudioSystem;
 import javax.sound.sampled.DataLine;
 import javax.sound.sampled.LineUnavailableException;
 import javax.sound.sampled.SourceDataLine;
+import org.mobiface.core.app.AnimationClock;
+import org.mobiface.core.app.AudioClock;
+import org.mobiface.core.app.AudioLine;
+import org.mobiface.core.app.WallClock;
 import org.mobiface.core.speech.Utterance;
 
 /**
- * Plays an utterance on an audio line and is the animation clock while it does: {@link #seconds()}
- * is the line's frame position divided by the sample rate, so animation time is the time of the
- * sample being heard. After the last sample it keeps counting on the wall clock, so an animation
- * can finish its release ramps.
- *
- * <p>Pause stops the line (the sound and the position freeze); resume restarts it. Thread-safe: a
- * feeder thread writes the samples; any thread may pause, resume or read the time.
+ * The desktop's sound out: javax.sound's {@link SourceDataLine} behind the core's {@link
+ * AudioLine}, so that the core's {@link AudioClock} plays the speech and keeps the animation on the
+ * sample being heard. An Android host supplies an {@code AudioTrack} the same way.
  */
-public final class SpeechPlayer implements AnimationClock {
-    private final AudioLine line;
-    private final int sampleRate;
-    private final byte[] pcm;
-    private final WallClock afterEnd = new WallClock();
-    private final long startPosition;
-    private volatile boolean running;
-    private volatile boolean closed;
-    private Thread feeder;
-
-    /** A player over a given line (tests pass their own). */
-    public SpeechPlayer(AudioLine line, Utterance utterance) {
-        this.line = line;
-        this.sampleRate = utterance.sampleRate();
-        int n = utterance.length();
-        this.pcm = new byte[n * 2];
-        for (int i = 0; i < n; i++) {
-            short s = utterance.sample(i);
-            pcm[2 * i] = (byte) s;
-            pcm[2 * i + 1] = (byte) (s >> 8);
-        }
-        this.startPosition = line.framePosition();
-    }
+public final class SpeechPlayer {
+    private SpeechPlayer() {}
 
     /**
      * Opens the default audio device for the utterance's format.
      *
-     * @return the player, or null when the machine has no usable audio output
+     * @return the player (not started), or null when the machine has no usable audio output
      */
-    public static SpeechPlayer open(Utterance utterance) {
+    public static AudioClock open(Utterance utterance) {
         AudioFormat format = new AudioFormat(utterance.sampleRate(), 16, 1, true, false);
         try {
             SourceDataLine sdl =
@@ -53,119 +35,28 @@ public final class SpeechPlayer implements AnimationClock {
                             AudioSystem.getLine(new DataLine.Info(SourceDataLine.class, format));
             // About 100 ms of buffer: small enough that the position tracks what is heard.
             sdl.open(format, Math.max(2048, utterance.sampleRate() / 10 * 2));
-            return new SpeechPlayer(new SourceLine(sdl), utterance);
+            return new AudioClock(new SourceLine(sdl), utterance);
         } catch (LineUnavailableException | IllegalArgumentException | SecurityException e) {
             return null;
         }
     }
 
-    /** Samples in the utterance. */
-    public long totalFrames() {
-        return pcm.length / 2;
-    }
-
-    /** Sample frames played so far. */
-    public long playedFrames() {
-        return Math.min(totalFrames(), line.framePosition() - startPosition);
-    }
-
-    @Override
-    public double seconds() {
-        long played = playedFrames();
-        if (played >= totalFrames() && afterEnd.isRunning()) {
-            return totalFrames() / (double) sampleRate + afterEnd.seconds();
-        }
-        return played / (double) sampleRate;
-    }
-
-    @Override
-    public synchronized void start() {
-        if (feeder != null) {
-            throw new IllegalStateException("already started");
-        }
-        running = true;
-        line.start();
-        feeder = new Thread(this::feed, "mobiface-audio");
-        feeder.setDaemon(true);
-        feeder.start();
-    }
-
-    private void feed() {
-        int chunk = Math.max(512, sampleRate / 50 * 2);
-        int off = 0;
-        while (off < pcm.length && !closed) {
-            if (!running) {
-                synchronized (this) {
-                    while (!running && !closed) {
-                        try {
-                            wait();
-                        } catch (InterruptedException e) {
-                            return;
-                        }
-                    }
-                }
-                continue;
+    /**
+     * Clocks for spoken takes: the default audio device; where there is none, a {@link WallClock}
+     * (silent, same timing) and one warning, the first time only.
+     */
+    public static Function<Utterance, AnimationClock> speakerOrWallClock(Consumer<String> warn) {
+        AtomicBoolean warned = new AtomicBoolean();
+        return u -> {
+            AudioClock p = open(u);
+            if (p != null) {
+                return p;
             }
-            int n = line.write(pcm, off, Math.min(chunk, pcm.length - off));
-            off += n;
-        }
-        // Wait for the line to play out what it buffered, then keep time on the wall clock.
-        while (!closed && playedFrames() < totalFrames()) {
-            try {
-                Thread.sleep(2);
-            } catch (InterruptedException e) {
-                return;
+            if (warned.compareAndSet(false, true)) {
+                warn.accept("no audio output device; the head speaks silently on the wall clock");
             }
-        }
-        synchronized (this) {
-            if (!closed) {
-                afterEnd.start();
-                if (!running) {
-                    afterEnd.pause();
-                }
-            }
-        }
-    }
-
-    @Override
-    public synchronized void pause() {
-        if (running) {
-            running = false;
-            line.stop();
-            afterEnd.pause();
-        }
-    }
-
-    @Override
-    public synchronized void resume() {
-        if (!running && feeder != null && !closed) {
-            running = true;
-            line.start();
-            afterEnd.resume();
-            notifyAll();
-        }
-    }
-
-    @Override
-    public boolean isRunning() {
-        return running;
-    }
-
-    /** True once every sample has been played. */
-    public boolean finished() {
-        return playedFrames() >= totalFrames();
-    }
-
-    @Override
-    public synchronized void close() {
-        if (!closed) {
-            closed = true;
-            running = false;
-            notifyAll();
-            line.stop();
-            line.flush();
-            line.close();
-        }
+            return new WallClock();
+        };
     }
 
     /** javax.sound's line. */

@@ -1,9 +1,9 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 /**
  * The part of an audio output line the player needs: javax.sound's SourceDataLine on a real device
- * ({@link SpeechPlayer#open}), something else in tests. Positions are in sample frames played so
- * far, the clock DESIGN.md makes the master.
+ * (the desktop's {@code emulator.SpeechPlayer}), an Android AudioTrack, a fake one in tests.
+ * Positions are in sample frames played so far, the clock DESIGN.md makes the master.
  */
 public interface AudioLine {
     /** Writes 16-bit little-endian mono PCM; blocks while the line's buffer is full. */

@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -37,7 +37,7 @@ class TalkingHeadMidletTest {
                         synchronized (lines) {
                             lines.add(line);
                         }
-                        return new SpeechPlayer(line, u);
+                        return new AudioClock(line, u);
                     },
                     nanos::get);
     private final MidletHost host = new MidletHost(head);

@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 /**
  * Owns a {@link Midlet}'s lifecycle the way a Java ME application manager does: paused -> active ->

@@ -1,7 +1,6 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import java.util.function.LongSupplier;
-import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 
 /**

@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 /**
  * Where the animation's time comes from. While speech plays it is the audio line's frame position,

@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
 
-class SpeechPlayerTest {
+class AudioClockTest {
     private static Utterance silence(int rate, int samples) {
         return new Utterance(
                 rate,
@@ -31,7 +31,7 @@ class SpeechPlayerTest {
     @Test
     void animationTimeIsTheLinesFramePosition() throws InterruptedException {
         FakeAudioLine line = new FakeAudioLine();
-        SpeechPlayer player = new SpeechPlayer(line, silence(16000, 16000));
+        AudioClock player = new AudioClock(line, silence(16000, 16000));
         player.start();
         awaitWritten(line, 16000);
         assertEquals(0.0, player.seconds());
@@ -47,7 +47,7 @@ class SpeechPlayerTest {
     void pauseStopsTheSoundAndTheClockAndResumeContinuesWhereItStopped()
             throws InterruptedException {
         FakeAudioLine line = new FakeAudioLine();
-        SpeechPlayer player = new SpeechPlayer(line, silence(8000, 8000));
+        AudioClock player = new AudioClock(line, silence(8000, 8000));
         MidletHost host =
                 new MidletHost(
                         new Midlet() {
@@ -97,7 +97,7 @@ class SpeechPlayerTest {
     @Test
     void afterTheLastSampleTheClockRunsOnSoReleaseRampsFinish() throws InterruptedException {
         FakeAudioLine line = new FakeAudioLine();
-        SpeechPlayer player = new SpeechPlayer(line, silence(8000, 800));
+        AudioClock player = new AudioClock(line, silence(8000, 800));
         player.start();
         awaitWritten(line, 800);
         line.play(800);

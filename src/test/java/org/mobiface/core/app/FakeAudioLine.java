@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 /**
  * An audio line for tests on machines without a sound device: it accepts everything written and

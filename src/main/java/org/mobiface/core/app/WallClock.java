@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import java.util.function.LongSupplier;
 

@@ -1,4 +1,4 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 /**
  * The application side of a MIDP-style lifecycle (javax.microedition.midlet.MIDlet's three

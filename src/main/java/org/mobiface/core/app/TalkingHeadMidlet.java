@@ -1,10 +1,8 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import java.util.ArrayDeque;
 import java.util.Collections;
 import java.util.List;
-import java.util.concurrent.atomic.AtomicBoolean;
-import java.util.function.Consumer;
 import java.util.function.Function;
 import java.util.function.LongSupplier;
 import org.mobiface.core.anim.AnimationOptions;
@@ -17,7 +15,7 @@ import org.mobiface.core.viseme.VisemeSet;
 
 /**
  * The talking head as a MIDlet: it says what the face looks like at time t and nothing about how it
- * is drawn. It holds the performance being spoken with its clock (a {@link SpeechPlayer}, so the
+ * is drawn. It holds the performance being spoken with its clock (an {@link AudioClock}, so the
  * animation time is the audio line's position, or a {@link WallClock} without sound), a queue of
  * performances still to speak (the interactive loop: "as the movements finish, the next text input
  * is processed in the same way"), replay, and the emotion preview overlay of keys 1 to 6.
@@ -81,7 +79,8 @@ public final class TalkingHeadMidlet implements Midlet, RenderLoop.Scene {
     /**
      * @param set the viseme set every performance uses (it fixes the animation's targets)
      * @param options the animation options every performance uses
-     * @param clocks opens the clock of a spoken take (see {@link #speakerOrWallClock})
+     * @param clocks opens the clock of a spoken take: the host's audio out (the desktop's {@code
+     *     SpeechPlayer.speakerOrWallClock}), a {@link WallClock} without sound
      */
     public TalkingHeadMidlet(
             VisemeSet set, AnimationOptions options, Function<Utterance, AnimationClock> clocks) {
@@ -123,24 +122,6 @@ public final class TalkingHeadMidlet implements Midlet, RenderLoop.Scene {
                         Collections.<EmotionSpan>emptyList(),
                         Collections.singletonList(new TimedLabel("rest", 0, n)));
         return Performance.of(silence, set, options.toBuilder().blink(false).build());
-    }
-
-    /**
-     * Clocks for spoken takes: the default audio device through a {@link SpeechPlayer}; where there
-     * is none, a {@link WallClock} (silent, same timing) and one warning, the first time only.
-     */
-    public static Function<Utterance, AnimationClock> speakerOrWallClock(Consumer<String> warn) {
-        AtomicBoolean warned = new AtomicBoolean();
-        return u -> {
-            SpeechPlayer p = SpeechPlayer.open(u);
-            if (p != null) {
-                return p;
-            }
-            if (warned.compareAndSet(false, true)) {
-                warn.accept("no audio output device; the head speaks silently on the wall clock");
-            }
-            return new WallClock();
-        };
     }
 
     /** The animation's targets (viseme targets, six emotions, blink), the order of weightsAt. */
