@@ -50,21 +50,11 @@ work="$build/apk/work"
 rm -rf "$work"
 mkdir -p "$work/dex" "$work/bridge" "$work/javares"
 
-# Until the application classes move into org.mobiface.core.app (issue 8), the host seams the app
-# reuses come from the root jar by name: they use nothing but the core and java.*.
+# From the root jar besides the core: the FreeTTS adapter (the same speech as the desktop's) and
+# the device profile format (plain properties parsing; it lives with the desktop's profiles).
 bridge=(
-    'org/mobiface/emulator/Midlet.class'
-    'org/mobiface/emulator/MidletHost*.class'
-    'org/mobiface/emulator/RenderLoop*.class'
-    'org/mobiface/emulator/AnimationClock.class'
-    'org/mobiface/emulator/WallClock.class'
-    'org/mobiface/emulator/FrameTimings*.class'
-    'org/mobiface/emulator/AudioLine.class'
-    'org/mobiface/emulator/SpeechPlayer*.class'
-    'org/mobiface/emulator/TalkingHeadMidlet*.class'
-    'org/mobiface/emulator/TargetBinding*.class'
-    'org/mobiface/emulator/DeviceProfile*.class'
     'org/mobiface/speech/freetts/*'
+    'org/mobiface/emulator/DeviceProfile*.class'
 )
 (cd "$work/bridge" && unzip -q -o "$root/target/mobiface.jar" "${bridge[@]}" -x '*Benchmark*')
 

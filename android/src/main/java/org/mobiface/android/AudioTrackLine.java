@@ -3,7 +3,7 @@ package org.mobiface.android;
 import android.media.AudioFormat;
 import android.media.AudioManager;
 import android.media.AudioTrack;
-import org.mobiface.emulator.AudioLine;
+import org.mobiface.core.app.AudioLine;
 
 /**
  * The Android twin of the desktop's javax.sound line: an {@link AudioTrack} in streaming mode,

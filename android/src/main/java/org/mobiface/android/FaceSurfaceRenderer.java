@@ -1,13 +1,16 @@
 package org.mobiface.android;
 
 import android.opengl.GLSurfaceView;
+import android.util.Log;
+import java.util.Collections;
 import javax.microedition.khronos.egl.EGLConfig;
 import javax.microedition.khronos.opengles.GL10;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.RenderLoop;
-import org.mobiface.emulator.TalkingHeadMidlet;
-import org.mobiface.emulator.TargetBinding;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.RenderLoop;
+import org.mobiface.core.app.RiggedScene;
+import org.mobiface.core.app.TalkingHeadMidlet;
 
 /**
  * GLSurfaceView's renderer: the host's side of the core's render loop. Each {@link #onDrawFrame} is
@@ -21,8 +24,6 @@ import org.mobiface.emulator.TargetBinding;
 final class FaceSurfaceRenderer implements GLSurfaceView.Renderer {
     private final FaceFrameRenderer face;
     private final Es11FaceRenderer es11; // null on the ES 2.0 path
-    private final TargetBinding binding;
-    private final float[] modelWeights;
     private final RenderLoop loop;
     private int width = 1;
     private int height = 1;
@@ -36,9 +37,15 @@ final class FaceSurfaceRenderer implements GLSurfaceView.Renderer {
             this.es11 = new Es11FaceRenderer(model);
             this.face = es11;
         }
-        this.binding = new TargetBinding(head.targetNames(), model);
-        this.modelWeights = new float[binding.modelTargetCount()];
-        this.loop = new RenderLoop(head.clock(), head, this::render, device.fpsCap());
+        // The core's scene for a host that draws a model: the head's weights bound to its targets.
+        RiggedScene scene =
+                new RiggedScene(
+                        head,
+                        Collections.singletonList(model),
+                        0,
+                        (level, m) -> {},
+                        warning -> Log.w("mobiface", warning));
+        this.loop = new RenderLoop(head.clock(), scene, this::render, device.fpsCap());
     }
 
     /** The GL client version the surface must be made with (GLSurfaceView's EGL context). */
@@ -84,9 +91,8 @@ final class FaceSurfaceRenderer implements GLSurfaceView.Renderer {
         }
     }
 
-    /** The loop's frame: bind to the model's targets, blend and draw. */
-    private void render(float[] animationWeights, org.mobiface.emulator.FrameTimings timings) {
-        binding.apply(animationWeights, modelWeights);
+    /** The loop's frame: the model's weights, blended and drawn. */
+    private void render(float[] modelWeights, FrameTimings timings) {
         face.draw(modelWeights, width, height);
     }
 

@@ -2,6 +2,7 @@ package org.mobiface.android;
 
 import java.io.IOException;
 import java.io.InputStream;
+import org.mobiface.core.app.LevelChoice;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.HeadLevels;
@@ -45,10 +46,8 @@ final class HandsetHead {
         Choice last = null;
         for (int n : levels) {
             MorphMesh m = read(assets, asset(n));
-            long bytes = BinaryModelFormat.memoryBytes(m);
-            last = new Choice(m, n, bytes);
-            if (m.base().triangleCount() <= device.triangleBudget()
-                    && bytes <= device.memoryBudget()) {
+            last = new Choice(m, n, BinaryModelFormat.memoryBytes(m));
+            if (LevelChoice.fits(m, device.triangleBudget(), device.memoryBudget())) {
                 return last;
             }
         }

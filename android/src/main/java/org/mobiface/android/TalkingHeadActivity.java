@@ -16,9 +16,9 @@ import java.util.concurrent.Future;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.script.Emotion;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.MidletHost;
-import org.mobiface.emulator.SpeechPlayer;
-import org.mobiface.emulator.TalkingHeadMidlet;
+import org.mobiface.core.app.MidletHost;
+import org.mobiface.core.app.AudioClock;
+import org.mobiface.core.app.TalkingHeadMidlet;
 
 /**
  * The talking head on Android: the second host of the core's application (the desktop emulator is
@@ -70,7 +70,7 @@ public class TalkingHeadActivity extends Activity {
                 new TalkingHeadMidlet(
                         speech.visemeSet(),
                         speech.options(),
-                        u -> new SpeechPlayer(new AudioTrackLine(u.sampleRate()), u));
+                        u -> new AudioClock(new AudioTrackLine(u.sampleRate()), u));
         host = new MidletHost(head);
         renderer = new FaceSurfaceRenderer(level.model, head, device);
 

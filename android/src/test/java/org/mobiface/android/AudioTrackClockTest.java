@@ -17,9 +17,9 @@ import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
-import org.mobiface.emulator.MidletHost;
-import org.mobiface.emulator.SpeechPlayer;
-import org.mobiface.emulator.TalkingHeadMidlet;
+import org.mobiface.core.app.MidletHost;
+import org.mobiface.core.app.AudioClock;
+import org.mobiface.core.app.TalkingHeadMidlet;
 import org.robolectric.RobolectricTestRunner;
 import org.robolectric.annotation.Config;
 
@@ -67,7 +67,7 @@ public class AudioTrackClockTest {
         AnimationOptions options = AnimationOptions.defaults();
         TalkingHeadMidlet head =
                 new TalkingHeadMidlet(
-                        set, options, u -> new SpeechPlayer(new AudioTrackLine(track), u));
+                        set, options, u -> new AudioClock(new AudioTrackLine(track), u));
         MidletHost host = new MidletHost(head);
         Performance p = Performance.of(twoSecondsOfAa(), set, options);
         host.start();

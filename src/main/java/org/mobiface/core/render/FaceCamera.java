@@ -126,8 +126,8 @@ public final class FaceCamera {
      * projection · T(view's translation)) and leaves the view its rotation alone. Clip coordinates
      * are unchanged, and for directional light without a local viewer so is the lighting; but
      * normals stay unit length where the model-view has no translation (JOGL's fixed-function
-     * emulation normalizes the normal as a 4-vector after the inverse-transposed model-view).
-     * Both hosts' ES 1.1 renderers load these matrices.
+     * emulation normalizes the normal as a 4-vector after the inverse-transposed model-view). Both
+     * hosts' ES 1.1 renderers load these matrices.
      */
     public static void moveTranslationToProjection(float[] projection, float[] view) {
         float tx = view[12];

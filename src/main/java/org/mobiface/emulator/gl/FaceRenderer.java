@@ -1,8 +1,8 @@
 package org.mobiface.emulator.gl;
 
 import com.jogamp.opengl.GL;
+import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.render.FaceCamera;
-import org.mobiface.emulator.FrameTimings;
 
 /**
  * Draws one frame of a face model for given morph weights into whatever framebuffer is bound, in
