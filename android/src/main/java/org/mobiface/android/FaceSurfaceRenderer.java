@@ -5,12 +5,12 @@ import android.util.Log;
 import java.util.Collections;
 import javax.microedition.khronos.egl.EGLConfig;
 import javax.microedition.khronos.opengles.GL10;
-import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.RenderLoop;
 import org.mobiface.core.app.RiggedScene;
 import org.mobiface.core.app.TalkingHeadMidlet;
+import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.emulator.DeviceProfile;
 
 /**
  * GLSurfaceView's renderer: the host's side of the core's render loop. Each {@link #onDrawFrame} is

@@ -14,11 +14,11 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.app.AudioClock;
+import org.mobiface.core.app.MidletHost;
+import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.script.Emotion;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.core.app.MidletHost;
-import org.mobiface.core.app.AudioClock;
-import org.mobiface.core.app.TalkingHeadMidlet;
 
 /**
  * The talking head on Android: the second host of the core's application (the desktop emulator is

@@ -12,14 +12,14 @@ import org.junit.Test;
 import org.junit.runner.RunWith;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.app.AudioClock;
+import org.mobiface.core.app.MidletHost;
+import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
-import org.mobiface.core.app.MidletHost;
-import org.mobiface.core.app.AudioClock;
-import org.mobiface.core.app.TalkingHeadMidlet;
 import org.robolectric.RobolectricTestRunner;
 import org.robolectric.annotation.Config;
 

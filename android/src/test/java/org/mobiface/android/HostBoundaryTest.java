@@ -13,9 +13,9 @@ import org.junit.Test;
 import org.mobiface.emulator.DeviceProfile;
 
 /**
- * The app is a second host of the core, not a copy: its classes use the Android API, the core
- * (the application itself is {@code core.app}), the FreeTTS adapter and, of the desktop, only the
- * device profile format (plain properties parsing); never the desktop's window, JOGL renderers,
+ * The app is a second host of the core, not a copy: its classes use the Android API, the core (the
+ * application itself is {@code core.app}), the FreeTTS adapter and, of the desktop, only the device
+ * profile format (plain properties parsing); never the desktop's window, JOGL renderers,
  * javax.sound, AWT, the CLI or FreeTTS itself.
  */
 public class HostBoundaryTest {
