@@ -3,9 +3,9 @@ package org.mobiface.bench;
 import java.io.IOException;
 import java.nio.file.Paths;
 import java.util.ArrayList;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.MorphAwareSimplifier;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
 import org.mobiface.export.ModelFiles;
 
 /**

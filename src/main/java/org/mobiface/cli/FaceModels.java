@@ -10,9 +10,9 @@ import java.util.Map;
 import java.util.TreeMap;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.app.LevelChoice;
+import org.mobiface.core.head.DefaultHead;
+import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
-import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.export.ModelFiles;
 

@@ -10,9 +10,9 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.format.ModelLimits;
+import org.mobiface.core.format.TextureCodec;
 import org.mobiface.core.mesh.TextureImage;
-import org.mobiface.core.model.ModelLimits;
-import org.mobiface.core.model.TextureCodec;
 
 /**
  * The desktop's {@link TextureCodec}: PNG and JPEG (anything javax.imageio reads) to {@link

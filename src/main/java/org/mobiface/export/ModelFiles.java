@@ -15,11 +15,11 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.format.BinaryModelFormat;
+import org.mobiface.core.format.ModelFolder;
+import org.mobiface.core.format.ObjSetReader;
+import org.mobiface.core.format.ObjSetWriter;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
-import org.mobiface.core.model.ModelFolder;
-import org.mobiface.core.model.ObjSetReader;
-import org.mobiface.core.model.ObjSetWriter;
 import org.mobiface.export.gltf.GltfReader;
 import org.mobiface.export.gltf.GltfWriter;
 

@@ -4,7 +4,7 @@ import java.util.List;
 import org.mobiface.core.mesh.FeaturePoint;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.MouthMetrics;
+import org.mobiface.core.mpeg4.MouthMetrics;
 import org.mobiface.core.rig.TargetBinding;
 
 /**

@@ -14,8 +14,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.mobiface.core.format.BinaryModelFormat;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
 
 class BenchModelsTest {
     @Test

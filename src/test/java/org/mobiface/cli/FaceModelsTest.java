@@ -54,7 +54,7 @@ class FaceModelsTest {
                         .findFirst()
                         .orElseThrow();
         java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
-        org.mobiface.core.model.BinaryModelFormat.write(FaceModels.simplifiedLevel(193), out);
+        org.mobiface.core.format.BinaryModelFormat.write(FaceModels.simplifiedLevel(193), out);
         assertEquals(line.substring(0, 64), AssetsCommand.sha256(out.toByteArray()));
     }
 

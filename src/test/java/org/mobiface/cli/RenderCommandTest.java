@@ -24,8 +24,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.parallel.Isolated;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
 import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.export.FfprobeReport;
 

@@ -61,7 +61,7 @@ class CorePlatformNeutralityTest {
     @Test
     void theRulesCoverEveryCorePackageIncludingTheRigAndTheApp() {
         // A rule over classes that were not imported would pass vacuously.
-        for (String p : new String[] {"rig", "app", "mesh", "anim", "model"}) {
+        for (String p : new String[] {"rig", "app", "mesh", "anim", "format", "head", "mpeg4"}) {
             assertTrue(CORE.containPackage("org.mobiface.core." + p), p);
         }
     }

@@ -13,8 +13,8 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.format.TestHeads;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.TestHeads;
 
 class ModelFilesTest {
     @TempDir Path dir;

@@ -6,11 +6,11 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.core.model.DefaultHead;
-import org.mobiface.core.model.MouthMetrics;
+import org.mobiface.core.mpeg4.MouthMetrics;
 
 class MouthOfModelTest {
     @Test

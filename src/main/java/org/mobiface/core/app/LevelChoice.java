@@ -1,8 +1,8 @@
 package org.mobiface.core.app;
 
 import java.util.List;
+import org.mobiface.core.format.BinaryModelFormat;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
 
 /**
  * Which level of detail a device draws: the largest level whose triangles and memory both fit the

@@ -7,8 +7,8 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.InvalidInputException;
-import org.mobiface.core.model.ModelFolder;
-import org.mobiface.core.model.TextTokens;
+import org.mobiface.core.format.ModelFolder;
+import org.mobiface.core.format.TextTokens;
 
 /**
  * A table of rules that say which morph targets (with weights) play a role such as {@code joy} or

@@ -9,7 +9,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import org.mobiface.core.model.ModelFolder;
+import org.mobiface.core.format.ModelFolder;
 
 /**
  * Which morph targets of a model play which animation role, so avatars named by other tools

@@ -7,7 +7,7 @@ import java.nio.ByteOrder;
 import java.util.Base64;
 import java.util.HashMap;
 import java.util.Map;
-import org.mobiface.core.model.ModelLimits;
+import org.mobiface.core.format.ModelLimits;
 
 /**
  * The binary side of a glTF file: buffers (GLB chunk, data: URI or external file), buffer views and

@@ -21,6 +21,11 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.format.ModelFolder;
+import org.mobiface.core.format.ModelLimits;
+import org.mobiface.core.format.SparseTargets;
+import org.mobiface.core.format.TextureCodec;
+import org.mobiface.core.format.VertexNormals;
 import org.mobiface.core.mesh.FeaturePoint;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.Mesh;
@@ -28,11 +33,6 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
-import org.mobiface.core.model.ModelFolder;
-import org.mobiface.core.model.ModelLimits;
-import org.mobiface.core.model.SparseTargets;
-import org.mobiface.core.model.TextureCodec;
-import org.mobiface.core.model.VertexNormals;
 
 /**
  * Reads glTF 2.0 ({@code .gltf} JSON or {@code .glb} binary) into one {@link MorphMesh}: every

@@ -12,6 +12,7 @@ import java.nio.charset.StandardCharsets;
 import java.util.Base64;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.mobiface.core.format.TextureCodec;
 import org.mobiface.core.mesh.FeaturePoint;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.Mesh;
@@ -19,7 +20,6 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
-import org.mobiface.core.model.TextureCodec;
 
 /**
  * Writes a {@link MorphMesh} as glTF 2.0: one mesh on one node, one primitive per {@link MeshPart},

@@ -23,8 +23,8 @@ import org.junit.jupiter.api.parallel.Isolated;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
 
 /**
  * Golden images of the default head, per renderer (es1, es2) at 240x320, frontal: neutral, viseme2

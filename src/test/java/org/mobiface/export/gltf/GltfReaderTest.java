@@ -22,9 +22,9 @@ import java.util.Random;
 import java.util.function.Consumer;
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.format.TestHeads;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.core.model.TestHeads;
 import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.export.ImageTextures;
 
