@@ -58,7 +58,7 @@ final class AssetsCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Path dir = output != null ? output : FaceModels.home().resolve("assets");
+        Path dir = output != null ? output : Main.home().resolve("assets");
         Files.createDirectories(dir.resolve("textures"));
         MorphMesh head = FaceModels.defaultHead();
         Map<String, Path> manifest = new LinkedHashMap<>();

@@ -2,7 +2,6 @@ package org.mobiface.cli;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -49,11 +48,6 @@ final class BenchCommand implements Runnable {
         spec.commandLine().usage(spec.commandLine().getErr());
     }
 
-    static Path home() {
-        String home = System.getProperty("mobiface.home");
-        return Paths.get(home == null ? "." : home);
-    }
-
     /** Synthesis, the rest of the pipeline as a ratio to it, and whole-process time. */
     @Command(
             name = "pipeline",
@@ -83,7 +77,8 @@ final class BenchCommand implements Runnable {
             if (runs < 1 || runs > 100) {
                 throw InvalidInputException.inField("command line", "--runs", "expected 1 to 100");
             }
-            Path text = paragraph != null ? paragraph : home().resolve("examples/paragraph.txt");
+            Path text =
+                    paragraph != null ? paragraph : Main.home().resolve("examples/paragraph.txt");
             Script script = ScriptParser.parse(text.toString(), Files.readAllBytes(text));
             int words = script.spokenText().split("\\s+").length;
 
@@ -96,8 +91,8 @@ final class BenchCommand implements Runnable {
             double coldRest = r.coldRest;
             double ws = PipelineMeasure.median(r.warmSynthesis);
             double wr = PipelineMeasure.median(r.warmRest);
-            Path jar = home().resolve("target/mobiface.jar");
-            Path sample = home().resolve("examples/paper.xml");
+            Path jar = Main.home().resolve("target/mobiface.jar");
+            Path sample = Main.home().resolve("examples/paper.xml");
             double[] process = null;
             if (Files.isRegularFile(jar) && Files.isRegularFile(sample)) {
                 process = PipelineMeasure.processRuns(jar, sample, runs);
@@ -200,7 +195,7 @@ final class BenchCommand implements Runnable {
             for (String n : names) {
                 profiles.add(DeviceProfile.find(n));
             }
-            Path text = script != null ? script : home().resolve("examples/paper.xml");
+            Path text = script != null ? script : Main.home().resolve("examples/paper.xml");
             Script parsed = ScriptParser.parse(text.toString(), Files.readAllBytes(text));
             FreeTTSSynthesizer synth = new FreeTTSSynthesizer(FreeTTSSynthesizer.DEFAULT_VOICE);
             synth.allocate();

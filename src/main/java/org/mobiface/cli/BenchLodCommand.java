@@ -100,7 +100,7 @@ final class BenchLodCommand implements Callable<Integer> {
         if (runs < 1 || runs > 20) {
             throw InvalidInputException.inField("command line", "--runs", "expected 1 to 20");
         }
-        Path text = script != null ? script : FaceModels.home().resolve("examples/paper.xml");
+        Path text = script != null ? script : Main.home().resolve("examples/paper.xml");
         Script parsed = ScriptParser.parse(text.toString(), Files.readAllBytes(text));
         DeviceProfile n95 = DeviceProfile.find("nokia-n95");
         MorphMesh master = FaceModels.defaultHead();
@@ -170,7 +170,7 @@ final class BenchLodCommand implements Callable<Integer> {
         }
         Path csvOut = csv != null ? csv : Paths.get("figure11.csv");
         AtomicFiles.write(csvOut, table.toString().getBytes(StandardCharsets.UTF_8));
-        Path png = chart != null ? chart : FaceModels.home().resolve("docs/figure11.png");
+        Path png = chart != null ? chart : Main.home().resolve("docs/figure11.png");
         figure.writePng(png, 800, 900);
         System.err.println("mobiface: bench lod: wrote " + csvOut + " and " + png);
         return 0;

@@ -128,7 +128,7 @@ final class FaceModels {
         if (m != null) {
             return m;
         }
-        Path file = home().resolve("assets").resolve(levelFile(triangles));
+        Path file = Main.home().resolve("assets").resolve(levelFile(triangles));
         if (Files.isRegularFile(file)) {
             m = ModelFiles.read(file, warnings);
         } else {
@@ -152,11 +152,5 @@ final class FaceModels {
         MorphMesh chosenMesh() {
             return meshes.get(chosen);
         }
-    }
-
-    /** The project's folder (the launcher sets mobiface.home), for assets/. */
-    static Path home() {
-        String h = System.getProperty("mobiface.home");
-        return Paths.get(h == null ? "." : h);
     }
 }

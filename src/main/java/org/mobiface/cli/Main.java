@@ -1,6 +1,8 @@
 package org.mobiface.cli;
 
 import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.nio.file.Paths;
 import org.mobiface.core.InvalidInputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -109,6 +111,12 @@ public final class Main implements Runnable {
             }
         }
         return null;
+    }
+
+    /** The project's folder (the launcher sets mobiface.home): assets/, examples/, docs/. */
+    static Path home() {
+        String h = System.getProperty("mobiface.home");
+        return Paths.get(h == null ? "." : h);
     }
 
     static String oneLine(String s) {

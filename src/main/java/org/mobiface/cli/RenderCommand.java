@@ -158,7 +158,9 @@ final class RenderCommand implements Callable<Integer> {
                 VideoEncoder video =
                         ffmpeg ? new VideoEncoder(output, w, h, fps, wavForVideo) : null) {
             if (glInfo) {
-                System.err.println("mobiface: GL: " + renderer.glInfo());
+                for (String line : renderer.glInfo().lines()) {
+                    System.err.println("mobiface: render: " + line);
+                }
             }
             float[] modelWeights = new float[rig.targetCount()];
             BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);

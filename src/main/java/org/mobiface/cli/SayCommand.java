@@ -227,18 +227,9 @@ final class SayCommand implements Callable<Integer> {
         if (!glInfo) {
             return;
         }
-        err.println("mobiface: say: GL vendor: " + info.vendor());
-        err.println("mobiface: say: GL renderer: " + info.renderer());
-        err.println("mobiface: say: GL version: " + info.version());
-        err.println(
-                "mobiface: say: GL capabilities: profile "
-                        + info.profile()
-                        + (info.nativeEs() ? " (native ES)" : " (desktop GL)")
-                        + (info.emulatedFixedFunction() ? ", fixed function emulated by JOGL" : "")
-                        + ", "
-                        + (info.samples() > 0 ? info.samples() + "x MSAA" : "no MSAA")
-                        + "; "
-                        + info.pipeline());
+        for (String line : info.lines()) {
+            err.println("mobiface: say: " + line);
+        }
         err.flush();
     }
 }

@@ -282,14 +282,7 @@ public final class EmulatorSession {
         if (info == null) {
             return settings.api().id() + ", " + blend + " blend";
         }
-        return settings.api().id()
-                + " ("
-                + info.profile()
-                + (info.nativeEs() ? ", native ES" : ", desktop GL")
-                + (info.emulatedFixedFunction() ? ", fixed function emulated" : "")
-                + "), "
-                + blend
-                + " blend";
+        return settings.api().id() + " (" + info.context() + "), " + blend + " blend";
     }
 
     private String hudText(long now) {

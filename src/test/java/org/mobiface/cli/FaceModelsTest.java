@@ -46,7 +46,7 @@ class FaceModelsTest {
     /** The committed assets are current: a fresh level hashes as MANIFEST.sha256 says. */
     @Test
     void aFreshLevelMatchesTheManifest() throws Exception {
-        java.nio.file.Path manifest = FaceModels.home().resolve("assets/MANIFEST.sha256");
+        java.nio.file.Path manifest = Main.home().resolve("assets/MANIFEST.sha256");
         String name = FaceModels.levelFile(193);
         String line =
                 java.nio.file.Files.readAllLines(manifest).stream()

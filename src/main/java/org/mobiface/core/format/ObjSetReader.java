@@ -16,6 +16,7 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
+import org.mobiface.core.mesh.VertexNormals;
 
 /**
  * Reads an OBJ set the way FaceGen exports a head: a folder with {@code neutral.obj} and one OBJ
@@ -110,7 +111,7 @@ public final class ObjSetReader {
                     folder.name(),
                     targetNames.size() + " targets exceed the limit of " + ModelLimits.MAX_TARGETS);
         }
-        float eps = SparseTargets.positionEpsilon(base.boundsDiagonal());
+        float eps = MorphTarget.positionEpsilon(base.boundsDiagonal());
         List<MorphTarget> targets = new ArrayList<>();
         for (String t : targetNames) {
             if (t.equals(NEUTRAL_TARGET)) {
@@ -126,7 +127,7 @@ public final class ObjSetReader {
                 System.arraycopy(shape.v, 3 * w.v[i], tp, 3 * i, 3);
             }
             float[] tn = normals(shape, w, tp, parts);
-            targets.add(SparseTargets.fromShape(t, positions, normals, tp, tn, eps));
+            targets.add(MorphTarget.fromShape(t, positions, normals, tp, tn, eps));
         }
         List<FeaturePoint> points = landmarks(folder, neutral, w, warnings);
         return new MorphMesh(base, targets, points);

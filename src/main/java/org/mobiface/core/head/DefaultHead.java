@@ -11,6 +11,7 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
+import org.mobiface.core.mesh.VertexNormals;
 import org.mobiface.core.mpeg4.Fapu;
 
 /**
@@ -73,7 +74,7 @@ public final class DefaultHead {
             triangles.add(b.indicesOf(p));
         }
         float[] normals = new float[pos.length];
-        SurfaceNormals.compute(pos, triangles, b.weldGroups, normals);
+        VertexNormals.compute(pos, triangles, b.weldGroups, normals);
 
         Fapu fapu =
                 Fapu.of(
@@ -96,7 +97,7 @@ public final class DefaultHead {
         float[] posedNormals = new float[pos.length];
         for (String name : recipes.names()) {
             deformer.pose(recipes.recipe(name), posed);
-            SurfaceNormals.compute(posed, triangles, b.weldGroups, posedNormals);
+            VertexNormals.compute(posed, triangles, b.weldGroups, posedNormals);
             targets.add(sparseTarget(name, pos, normals, posed, posedNormals));
         }
 

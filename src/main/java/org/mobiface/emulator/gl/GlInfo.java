@@ -22,21 +22,42 @@ public record GlInfo(
         int samples,
         String pipeline) {
 
-    /** One line for logs and {@code --verbose} output. */
-    @Override
-    public String toString() {
+    /**
+     * The context in a few words, for a summary line: {@code GLES1, native ES} or {@code GLES2,
+     * desktop GL, fixed function emulated}.
+     */
+    public String context() {
+        return profile
+                + (nativeEs ? ", native ES" : ", desktop GL")
+                + (emulatedFixedFunction ? ", fixed function emulated" : "");
+    }
+
+    /**
+     * What was chosen: {@code GLES1 (native ES), 4x MSAA; <pipeline>}, with the emulation of fixed
+     * function named when JOGL provides it.
+     */
+    public String capabilities() {
         return profile
                 + (nativeEs ? " (native ES)" : " (desktop GL)")
                 + (emulatedFixedFunction ? ", fixed function emulated by JOGL" : "")
                 + ", "
-                + version
-                + ", "
-                + renderer
-                + " by "
-                + vendor
-                + ", "
                 + (samples > 0 ? samples + "x MSAA" : "no MSAA")
                 + "; "
                 + pipeline;
+    }
+
+    /** What {@code --gl-info} prints: vendor, renderer, version and capabilities, a line each. */
+    public java.util.List<String> lines() {
+        return java.util.Arrays.asList(
+                "GL vendor: " + vendor,
+                "GL renderer: " + renderer,
+                "GL version: " + version,
+                "GL capabilities: profile " + capabilities());
+    }
+
+    /** One line for logs and benchmark notes: the capabilities, version, renderer and vendor. */
+    @Override
+    public String toString() {
+        return capabilities() + ", " + version + ", " + renderer + " by " + vendor;
     }
 }

@@ -23,9 +23,7 @@ import java.util.Set;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.format.ModelFolder;
 import org.mobiface.core.format.ModelLimits;
-import org.mobiface.core.format.SparseTargets;
 import org.mobiface.core.format.TextureCodec;
-import org.mobiface.core.format.VertexNormals;
 import org.mobiface.core.mesh.FeaturePoint;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.Mesh;
@@ -33,6 +31,7 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
+import org.mobiface.core.mesh.VertexNormals;
 
 /**
  * Reads glTF 2.0 ({@code .gltf} JSON or {@code .glb} binary) into one {@link MorphMesh}: every
@@ -335,7 +334,7 @@ public final class GltfReader {
                             new ArrayList<>(materials.values()),
                             new ArrayList<>(textures.values()));
             List<MorphTarget> targets =
-                    targets(pos, nor, SparseTargets.positionEpsilon(base.boundsDiagonal()));
+                    targets(pos, nor, MorphTarget.positionEpsilon(base.boundsDiagonal()));
             return new MorphMesh(base, targets, featurePoints());
         }
 
@@ -972,7 +971,7 @@ public final class GltfReader {
                         requireFinite(dp, tptr + "/POSITION");
                         requireFinite(dn, tptr + "/NORMAL");
                     }
-                    MorphTarget piece = SparseTargets.fromDeltas(name, b.count, dp, dn, eps);
+                    MorphTarget piece = MorphTarget.fromDeltas(name, b.count, dp, dn, eps);
                     pieces.computeIfAbsent(name, k -> new ArrayList<>()).add(piece);
                     offsets.computeIfAbsent(name, k -> new ArrayList<>()).add(b.base);
                 }
