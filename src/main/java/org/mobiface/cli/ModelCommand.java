@@ -1,9 +1,8 @@
 package org.mobiface.cli;
 
-import com.fasterxml.jackson.core.JsonEncoding;
-import com.fasterxml.jackson.core.JsonFactory;
-import com.fasterxml.jackson.core.JsonGenerator;
-import java.io.ByteArrayOutputStream;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.math.BigDecimal;
@@ -49,7 +48,12 @@ final class ModelCommand implements Runnable {
         spec.commandLine().usage(spec.commandLine().getErr());
     }
 
-    private static final JsonFactory JSON = new JsonFactory();
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    /** A JSON document to stdout, pretty-printed, with a final newline. */
+    static void print(ObjectNode document) throws IOException {
+        System.out.println(JSON.writerWithDefaultPrettyPrinter().writeValueAsString(document));
+    }
 
     static BigDecimal round(double v, int decimals) {
         BigDecimal d = new BigDecimal(v).setScale(decimals, RoundingMode.HALF_EVEN);
@@ -90,55 +94,32 @@ final class ModelCommand implements Runnable {
             long dense = BinaryModelFormat.denseFloatBytes(m);
             PrintStream out = System.out;
             if (json) {
-                ByteArrayOutputStream buf = new ByteArrayOutputStream();
-                try (JsonGenerator g = JSON.createGenerator(buf, JsonEncoding.UTF8)) {
-                    g.useDefaultPrettyPrinter();
-                    g.writeStartObject();
-                    g.writeStringField("model", model.name());
-                    g.writeNumberField("vertices", m.base().vertexCount());
-                    g.writeNumberField("triangles", m.base().triangleCount());
-                    g.writeArrayFieldStart("parts");
-                    for (MeshPart p : m.base().parts()) {
-                        g.writeStartObject();
-                        g.writeStringField("name", p.name());
-                        g.writeStringField("material", p.material());
-                        g.writeNumberField("triangles", p.triangleCount());
-                        g.writeEndObject();
-                    }
-                    g.writeEndArray();
-                    g.writeArrayFieldStart("targets");
-                    for (MorphTarget t : m.targets()) {
-                        g.writeStartObject();
-                        g.writeStringField("name", t.name());
-                        g.writeNumberField("vertices", t.size());
-                        g.writeEndObject();
-                    }
-                    g.writeEndArray();
-                    g.writeArrayFieldStart("roles");
-                    for (String r : roles.roles().keySet()) {
-                        g.writeString(r);
-                    }
-                    g.writeEndArray();
-                    g.writeArrayFieldStart("missingRoles");
-                    for (String r : roles.missingRoles()) {
-                        g.writeString(r);
-                    }
-                    g.writeEndArray();
-                    g.writeArrayFieldStart("featurePoints");
-                    for (String id : m.featurePoints().keySet()) {
-                        g.writeString(id);
-                    }
-                    g.writeEndArray();
-                    g.writeObjectFieldStart("memory");
-                    g.writeNumberField("compactBytes", compact);
-                    g.writeNumberField("denseFloatBytes", dense);
-                    g.writeFieldName("ratio");
-                    g.writeNumber(round(dense / (double) compact, 2));
-                    g.writeEndObject();
-                    g.writeEndObject();
+                ObjectNode o = JSON.createObjectNode();
+                o.put("model", model.name());
+                o.put("vertices", m.base().vertexCount());
+                o.put("triangles", m.base().triangleCount());
+                ArrayNode parts = o.putArray("parts");
+                for (MeshPart p : m.base().parts()) {
+                    parts.addObject()
+                            .put("name", p.name())
+                            .put("material", p.material())
+                            .put("triangles", p.triangleCount());
                 }
-                buf.writeTo(out);
-                out.println();
+                ArrayNode targets = o.putArray("targets");
+                for (MorphTarget t : m.targets()) {
+                    targets.addObject().put("name", t.name()).put("vertices", t.size());
+                }
+                ArrayNode roleNames = o.putArray("roles");
+                roles.roles().keySet().forEach(roleNames::add);
+                ArrayNode missing = o.putArray("missingRoles");
+                roles.missingRoles().forEach(missing::add);
+                ArrayNode points = o.putArray("featurePoints");
+                m.featurePoints().keySet().forEach(points::add);
+                o.putObject("memory")
+                        .put("compactBytes", compact)
+                        .put("denseFloatBytes", dense)
+                        .put("ratio", round(dense / (double) compact, 2));
+                print(o);
             } else {
                 out.printf(Locale.ROOT, "model         %s%n", model.name());
                 out.printf(
@@ -221,24 +202,14 @@ final class ModelCommand implements Runnable {
             shapes.putAll(MouthMetrics.measureAll(m));
             PrintStream out = System.out;
             if (json) {
-                ByteArrayOutputStream buf = new ByteArrayOutputStream();
-                try (JsonGenerator g = JSON.createGenerator(buf, JsonEncoding.UTF8)) {
-                    g.useDefaultPrettyPrinter();
-                    g.writeStartObject();
-                    g.writeObjectFieldStart("targets");
-                    for (Map.Entry<String, MouthMetrics.Shape> e : shapes.entrySet()) {
-                        g.writeObjectFieldStart(e.getKey());
-                        g.writeFieldName("open");
-                        g.writeNumber(round(e.getValue().open(), 4));
-                        g.writeFieldName("width");
-                        g.writeNumber(round(e.getValue().width(), 4));
-                        g.writeEndObject();
-                    }
-                    g.writeEndObject();
-                    g.writeEndObject();
+                ObjectNode o = JSON.createObjectNode();
+                ObjectNode targets = o.putObject("targets");
+                for (Map.Entry<String, MouthMetrics.Shape> e : shapes.entrySet()) {
+                    targets.putObject(e.getKey())
+                            .put("open", round(e.getValue().open(), 4))
+                            .put("width", round(e.getValue().width(), 4));
                 }
-                buf.writeTo(out);
-                out.println();
+                print(o);
             } else {
                 out.println("target        open   width");
                 for (Map.Entry<String, MouthMetrics.Shape> e : shapes.entrySet()) {
@@ -284,7 +255,7 @@ final class ModelCommand implements Runnable {
             List<String> warnings = new ArrayList<>();
             MorphMesh m = FaceModels.read(in, warnings);
             warnAll(warnings);
-            String f = format != null ? format : formatOf(out);
+            String f = format != null ? format : ModelFiles.formatOf(out);
             ModelFiles.write(m, out, f);
             System.err.printf(
                     Locale.ROOT,
@@ -294,26 +265,6 @@ final class ModelCommand implements Runnable {
                     m.base().triangleCount(),
                     m.targets().size());
             return 0;
-        }
-
-        static String formatOf(Path out) {
-            String n = out.getFileName().toString().toLowerCase(Locale.ROOT);
-            if (n.endsWith(".glb")) {
-                return "glb";
-            }
-            if (n.endsWith(".gltf")) {
-                return "gltf";
-            }
-            if (n.endsWith(ModelFiles.BINARY_EXTENSION)) {
-                return "binary";
-            }
-            if (!n.contains(".")) {
-                return "objset";
-            }
-            throw InvalidInputException.inField(
-                    "command line",
-                    "--format",
-                    "cannot tell the format of " + out + "; give objset, gltf, glb or binary");
         }
     }
 

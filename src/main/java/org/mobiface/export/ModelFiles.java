@@ -31,10 +31,10 @@ import org.mobiface.export.gltf.GltfWriter;
  * the same path race as file systems do (the last rename wins).
  */
 public final class ModelFiles {
-    /** Formats {@link #write} knows. */
     /** File name ending of the compact binary format (docs/binary-format.md). */
     public static final String BINARY_EXTENSION = ".mfm";
 
+    /** Formats {@link #write} knows. */
     public static final List<String> FORMATS = List.of("objset", "gltf", "glb", "binary");
 
     private ModelFiles() {}
@@ -95,6 +95,32 @@ public final class ModelFiles {
                     throw InvalidInputException.inField(
                             "--format", format, "expected one of " + String.join(", ", FORMATS));
         }
+    }
+
+    /**
+     * The format {@link #write} gives a path by its name: {@code .glb}, {@code .gltf}, the binary
+     * extension, and a name without an extension is an OBJ set's folder.
+     *
+     * @throws InvalidInputException naming {@code --format} when the name says nothing
+     */
+    public static String formatOf(Path out) {
+        String n = out.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (n.endsWith(".glb")) {
+            return "glb";
+        }
+        if (n.endsWith(".gltf")) {
+            return "gltf";
+        }
+        if (n.endsWith(BINARY_EXTENSION)) {
+            return "binary";
+        }
+        if (!n.contains(".")) {
+            return "objset";
+        }
+        throw InvalidInputException.inField(
+                "command line",
+                "--format",
+                "cannot tell the format of " + out + "; give " + String.join(", ", FORMATS));
     }
 
     /** Something that writes a whole file to a stream (a format's writer). */

@@ -93,7 +93,8 @@ public final class FixedPointBlender {
      * Writes R for the given weights into int arrays.
      *
      * @param weights one per target (the array may be longer), clamped to [−1,1]
-     * @param outPositions receives 16.16 x,y,z per vertex (scaled by 2^s)
+     * @param outPositions receives 16.16 x,y,z per vertex (plain 16.16: the s guard bits are
+     *     shifted out before this returns)
      * @param outNormals receives 16.16 x,y,z per vertex, not renormalised; null to skip
      */
     public void blend(float[] weights, int[] outPositions, int[] outNormals) {

@@ -215,7 +215,6 @@ final class GltfAccessors {
         return out;
     }
 
-    /** Reads {@code count} elements of {@code comps} components from a view, bounds checked. */
     /** Checks that {@code count} elements starting at {@code off} lie inside the view. */
     private void checkFits(View v, long off, int count, int elem, int cs, String ptr) {
         if (off % cs != 0) {
