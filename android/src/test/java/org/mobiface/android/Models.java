@@ -6,7 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
+import org.mobiface.core.format.BinaryModelFormat;
 
 /** The repository's files the tests read (the build passes its root as mobiface.home). */
 final class Models {

@@ -21,8 +21,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.junit.jupiter.api.Test;
+import org.mobiface.core.format.BinaryModelFormat;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.render.FaceCamera;
 
 /**
