@@ -3,9 +3,9 @@ package org.mobiface.android;
 import java.io.IOException;
 import java.io.InputStream;
 import org.mobiface.core.app.LevelChoice;
-import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.format.BinaryModelFormat;
 import org.mobiface.core.head.HeadLevels;
+import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.emulator.DeviceProfile;
 
 /**

@@ -97,7 +97,7 @@ public class ApkTest {
         for (String c :
                 Arrays.asList(
                         "org/mobiface/core/mesh/FixedPointBlender",
-                        "org/mobiface/core/model/BinaryModelFormat",
+                        "org/mobiface/core/format/BinaryModelFormat",
                         "org/mobiface/core/render/DrawList",
                         "org/mobiface/android/TalkingHeadActivity",
                         "org/mobiface/android/Es11FaceRenderer",

@@ -5,8 +5,8 @@ import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
-import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.format.BinaryModelFormat;
+import org.mobiface.core.mesh.MorphMesh;
 
 /** The repository's files the tests read (the build passes its root as mobiface.home). */
 final class Models {
