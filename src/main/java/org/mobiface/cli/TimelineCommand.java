@@ -4,6 +4,8 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -11,18 +13,25 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
-import org.mobiface.core.viseme.PhonemeToViseme;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.MouthOfModel;
 import org.mobiface.export.TimelineWriter;
 import org.mobiface.export.WavFiles;
+import org.mobiface.export.rhubarb.MachineReadableLog;
+import org.mobiface.export.rhubarb.MouthCues;
+import org.mobiface.export.rhubarb.RhubarbShapes;
+import org.mobiface.export.rhubarb.RhubarbWriter;
+import org.mobiface.export.rhubarb.ShapeSet;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
-/** {@code mobiface timeline}: a script in, the lip-sync timeline out (JSON, TSV or Rhubarb). */
+/**
+ * {@code mobiface timeline}: a script in, the lip-sync timeline out: mobiface's JSON or TSV, or
+ * Rhubarb Lip Sync's JSON, TSV, XML and Moho formats (org.mobiface.export.rhubarb).
+ */
 @Command(
         name = "timeline",
         mixinStandardHelpOptions = true,
@@ -33,22 +42,83 @@ import picocli.CommandLine.Option;
         },
         footer = {
             "",
-            "Formats:",
-            "  json     mobiface's timeline (README: Output formats).",
-            "  tsv      one row per viseme cue: start, end, viseme (seconds).",
-            "  rhubarb  Rhubarb Lip Sync's JSON: mouthCues with shapes A-H and X (the",
-            "           preston-blair set unless --visemes is given).",
+            "Formats (without --format, the -o extension decides: .tsv tsv, .xml rhubarb-xml,",
+            ".dat moho, anything else json):",
+            "  json         mobiface's timeline (README: Output formats).",
+            "  tsv          mobiface's viseme cues: start, end, viseme (seconds), after a",
+            "               '#' line saying what the file is.",
+            "  rhubarb      Rhubarb Lip Sync's JSON: metadata {soundFile, duration},",
+            "               mouthCues with shapes A-F and the --extended-shapes.",
+            "  rhubarb-tsv  Rhubarb's TSV: time<TAB>shape, no header, last row the end.",
+            "  rhubarb-xml  Rhubarb's XML (rhubarbResult).",
+            "  moho         Rhubarb's Moho/OpenToonz switch file (MohoSwitch1, frame shape).",
+            "Rhubarb formats take their shapes from --visemes if its visemes are A-H/X",
+            "letters, else from the phones through the preston-blair table.",
             "",
             "Examples:",
             "  mobiface timeline examples/paper.xml -o paper.json --wav paper.wav",
-            "  mobiface timeline --text \"Hello there.\" --format rhubarb",
+            "  mobiface timeline --text \"Hello there.\" --format rhubarb --wav hello.wav",
+            "  mobiface timeline examples/paper.xml -o paper.dat --dat-frame-rate 30",
             ""
         })
 final class TimelineCommand implements Callable<Integer> {
+    /** The output formats, by their {@code --format} names. */
     enum Format {
-        JSON,
-        TSV,
-        RHUBARB
+        JSON("json"),
+        TSV("tsv"),
+        RHUBARB("rhubarb"),
+        RHUBARB_TSV("rhubarb-tsv"),
+        RHUBARB_XML("rhubarb-xml"),
+        MOHO("moho");
+
+        final String cliName;
+
+        Format(String cliName) {
+            this.cliName = cliName;
+        }
+
+        boolean isRhubarb() {
+            return this != JSON && this != TSV;
+        }
+
+        static Format fromName(String name) {
+            for (Format f : values()) {
+                if (f.cliName.equals(name)) {
+                    return f;
+                }
+            }
+            throw InvalidInputException.inField(
+                    name,
+                    "--format",
+                    "expected json, tsv, rhubarb, rhubarb-tsv, rhubarb-xml or moho");
+        }
+
+        /** The format an output file's extension implies: .tsv, .xml, .dat, else JSON. */
+        static Format fromOutput(Path output) {
+            if (output == null) {
+                return JSON;
+            }
+            String name = output.getFileName().toString().toLowerCase(Locale.ROOT);
+            if (name.endsWith(".tsv")) {
+                return TSV;
+            }
+            if (name.endsWith(".xml")) {
+                return RHUBARB_XML;
+            }
+            if (name.endsWith(".dat")) {
+                return MOHO;
+            }
+            if (name.endsWith(".glb")
+                    || name.endsWith(".gltf")
+                    || name.endsWith(".html")
+                    || Files.isDirectory(output)) {
+                throw InvalidInputException.inField(
+                        output.toString(),
+                        "-o",
+                        "an animated glTF or a web page is written by 'mobiface export'");
+            }
+            return JSON;
+        }
     }
 
     @Mixin ScriptArgument scriptArgument;
@@ -64,14 +134,17 @@ final class TimelineCommand implements Callable<Integer> {
     @Option(
             names = "--format",
             paramLabel = "FORMAT",
-            defaultValue = "json",
-            description = "json, tsv or rhubarb (default: ${DEFAULT-VALUE}).")
-    Format format;
+            description =
+                    "json, tsv, rhubarb, rhubarb-tsv, rhubarb-xml or moho (default: from the -o"
+                            + " extension, else json).")
+    String format;
 
     @Option(
             names = "--wav",
             paramLabel = "FILE",
-            description = "Also write the speech as a 16-bit mono WAV file.")
+            description =
+                    "Also write the speech as a 16-bit mono WAV file (Rhubarb formats name its"
+                            + " absolute path as the soundFile).")
     Path wav;
 
     @Option(
@@ -83,38 +156,119 @@ final class TimelineCommand implements Callable<Integer> {
     int fps;
 
     @Option(
+            names = "--extended-shapes",
+            paramLabel = "LETTERS",
+            defaultValue = "GHX",
+            description =
+                    "Rhubarb formats: the extended shapes to use, any of G, H and X ('' for A-F"
+                            + " only; default ${DEFAULT-VALUE}). A left-out shape becomes its"
+                            + " basic one (G and X: A, H: C), as in Rhubarb.")
+    String extendedShapes;
+
+    @Option(
+            names = "--dat-frame-rate",
+            paramLabel = "FPS",
+            defaultValue = "24",
+            description = "moho: frames per second of the switch file (24-100, default 24).")
+    double datFrameRate;
+
+    @Option(
+            names = "--dat-use-preston-blair",
+            description =
+                    "moho: write the Preston Blair names (MBP etc E AI O U FV L rest) instead of"
+                            + " A-H and X (OpenToonz reads only these).")
+    boolean datUsePrestonBlair;
+
+    @Option(
+            names = "--machine-readable",
+            description =
+                    "Status on stderr as one JSON object per line (start, progress, success,"
+                            + " failure), as Rhubarb's --machineReadable.")
+    boolean machineReadable;
+
+    @Option(
             names = {"-q", "--quiet"},
             description = "No messages on stderr, only errors.")
     boolean quiet;
 
     @Override
     public Integer call() throws IOException {
+        if (!machineReadable) {
+            return run(null);
+        }
+        MachineReadableLog log = new MachineReadableLog(System.err);
+        log.start(
+                speech.text != null || scriptArgument.script == null
+                        ? "<text>"
+                        : scriptArgument.script.toString());
+        try {
+            int code = run(log);
+            log.success();
+            return code;
+        } catch (InvalidInputException e) {
+            log.failure(e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        } catch (IOException | RuntimeException e) {
+            log.failure(Main.oneLine(String.valueOf(e)));
+            return Main.EXIT_INTERNAL;
+        }
+    }
+
+    private int run(MachineReadableLog log) throws IOException {
         if (fps < 1 || fps > 240) {
             throw InvalidInputException.inField(
                     "command line", "--fps", "expected 1 to 240, got " + fps);
         }
+        Format chosen = format == null ? Format.fromOutput(output) : Format.fromName(format);
+        ShapeSet shapes = ShapeSet.parseExtended(extendedShapes);
+        if (chosen == Format.MOHO) {
+            RhubarbWriter.checkDatFrameRate(datFrameRate);
+        }
+        progress(log, 0);
         Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
         VisemeSet set =
-                speech.visemes == null && format == Format.RHUBARB
-                        ? VisemeSets.builtin("preston-blair")
+                speech.visemes == null && chosen.isRhubarb()
+                        ? VisemeSets.builtin(RhubarbShapes.PRESTON_BLAIR)
                         : speech.visemeSet();
+        if (chosen.isRhubarb() && !RhubarbShapes.hasRhubarbShapes(set) && !quiet) {
+            String note =
+                    "--visemes "
+                            + set.name()
+                            + " has no Rhubarb shapes; the phones are mapped through "
+                            + RhubarbShapes.PRESTON_BLAIR;
+            if (log != null) {
+                log.info(note);
+            } else {
+                System.err.println("mobiface: " + note);
+            }
+        }
+        progress(log, 0.05);
         Utterance utterance = speech.speak(parsed);
+        progress(log, 0.7);
         Performance performance = Performance.of(utterance, set, speech.animationOptions());
+        progress(log, 0.8);
 
+        String soundFile = wav == null ? "" : wav.toAbsolutePath().toString();
         ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-        switch (format) {
+        MouthCues cues =
+                chosen.isRhubarb()
+                        ? MouthCues.of(
+                                RhubarbShapes.fromPhones(utterance.phones(), set),
+                                utterance.sampleRate(),
+                                utterance.length(),
+                                shapes)
+                        : null;
+        switch (chosen) {
             case JSON ->
                     new TimelineWriter(performance, fps, new MouthOfModel(FaceModels.defaultHead()))
                             .writeJson(buffer, speech.voice);
             case TSV -> new TimelineWriter(performance, fps, null).writeTsv(buffer);
-            case RHUBARB ->
-                    TimelineWriter.writeRhubarb(
-                            buffer,
-                            PhonemeToViseme.cues(utterance.phones(), set),
-                            utterance.sampleRate(),
-                            utterance.length(),
-                            wav == null ? null : wav.toString());
+            case RHUBARB -> text(buffer, RhubarbWriter.json(cues, soundFile));
+            case RHUBARB_TSV -> text(buffer, RhubarbWriter.tsv(cues));
+            case RHUBARB_XML -> text(buffer, RhubarbWriter.xml(cues, soundFile));
+            case MOHO -> text(buffer, RhubarbWriter.dat(cues, datFrameRate, datUsePrestonBlair));
         }
+        progress(log, 0.95);
         if (wav != null) {
             WavFiles.write(utterance, wav);
         }
@@ -125,7 +279,8 @@ final class TimelineCommand implements Callable<Integer> {
         } else {
             AtomicFiles.write(output, (OutputStream o) -> buffer.writeTo(o));
         }
-        if (!quiet) {
+        progress(log, 1);
+        if (!quiet && log == null) {
             System.err.printf(
                     Locale.ROOT,
                     "mobiface: %s: %.2f s of speech, %d words, %d phones, %d frames at %d fps%n",
@@ -137,5 +292,15 @@ final class TimelineCommand implements Callable<Integer> {
                     fps);
         }
         return 0;
+    }
+
+    private static void progress(MachineReadableLog log, double value) {
+        if (log != null) {
+            log.progress(value);
+        }
+    }
+
+    private static void text(ByteArrayOutputStream buffer, String s) {
+        buffer.writeBytes(s.getBytes(StandardCharsets.UTF_8));
     }
 }

@@ -18,9 +18,8 @@ import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
 
 /**
- * Writes a {@link Performance} as the documented timeline formats: mobiface's JSON (DESIGN.md
- * keys), a TSV of viseme cues, and Rhubarb Lip Sync's JSON ({@code mouthCues}), so tools that read
- * Rhubarb can read ours.
+ * Writes a {@link Performance} as mobiface's own timeline formats: the JSON of DESIGN.md and a TSV
+ * of viseme cues. Rhubarb Lip Sync's formats are in {@link org.mobiface.export.rhubarb}.
  *
  * <p>Output is deterministic: times are seconds on the audio clock rounded to microseconds, weights
  * and mouth values rounded to 4 decimals, keys in a fixed order. Not thread-safe.
@@ -163,10 +162,18 @@ public final class TimelineWriter {
         g.writeEndArray();
     }
 
-    /** One row per viseme cue: {@code start, end, viseme}, with a header row. */
+    /**
+     * mobiface's own TSV: a {@code #} line saying what the file is (so nobody takes it for
+     * Rhubarb's TSV), a header row, then one row per viseme cue: {@code start, end, viseme}.
+     */
     public void writeTsv(OutputStream out) throws IOException {
         int rate = performance.utterance().sampleRate();
         Writer w = new OutputStreamWriter(out, StandardCharsets.UTF_8);
+        w.write(
+                "# mobiface viseme cues, set "
+                        + performance.visemeSet()
+                        + ": start and end in seconds on the audio clock, one row per cue"
+                        + " (Rhubarb's TSV is --format rhubarb-tsv)\n");
         w.write("start\tend\tviseme\n");
         for (TimedLabel v : performance.visemeCues()) {
             w.write(
@@ -180,44 +187,6 @@ public final class TimelineWriter {
         w.flush();
     }
 
-    /**
-     * Rhubarb Lip Sync's JSON export: {@code metadata {soundFile, duration}} and {@code mouthCues
-     * [{start, end, value}]}, times with two decimals as Rhubarb writes them.
-     *
-     * @param cues the cues to write (Rhubarb's A–H/X shapes come from the preston-blair set)
-     * @param soundFile the WAV the cues belong to, or null
-     */
-    public static void writeRhubarb(
-            OutputStream out, List<TimedLabel> cues, int sampleRate, long length, String soundFile)
-            throws IOException {
-        try (JsonGenerator g = JSON.createGenerator(out, JsonEncoding.UTF8)) {
-            g.setPrettyPrinter(new LineJsonPrinter());
-            g.writeStartObject();
-            g.writeObjectFieldStart("metadata");
-            g.writeStringField("soundFile", soundFile == null ? "" : soundFile);
-            g.writeFieldName("duration");
-            g.writeNumber(rhubarbTime(length, sampleRate));
-            g.writeEndObject();
-            g.writeArrayFieldStart("mouthCues");
-            for (TimedLabel c : cues) {
-                BigDecimal start = rhubarbTime(c.start(), sampleRate);
-                BigDecimal end = rhubarbTime(c.end(), sampleRate);
-                if (end.compareTo(start) <= 0) {
-                    continue; // shorter than Rhubarb's 10 ms resolution
-                }
-                g.writeStartObject();
-                g.writeFieldName("start");
-                g.writeNumber(start);
-                g.writeFieldName("end");
-                g.writeNumber(end);
-                g.writeStringField("value", c.label());
-                g.writeEndObject();
-            }
-            g.writeEndArray();
-            g.writeEndObject();
-        }
-    }
-
     private static void writeInterval(JsonGenerator g, TimedLabel t, int rate) throws IOException {
         g.writeFieldName("start");
         g.writeNumber(seconds(t.start(), rate));
@@ -229,11 +198,6 @@ public final class TimelineWriter {
         return BigDecimal.valueOf(samples)
                 .divide(BigDecimal.valueOf(rate), 6, RoundingMode.HALF_EVEN)
                 .stripTrailingZeros();
-    }
-
-    private static BigDecimal rhubarbTime(long samples, int rate) {
-        return BigDecimal.valueOf(samples)
-                .divide(BigDecimal.valueOf(rate), 2, RoundingMode.HALF_EVEN);
     }
 
     private static BigDecimal round(double v, int decimals) {

@@ -128,10 +128,14 @@ class TimelineCommandTest {
         CliProcess tsv = CliProcess.run(dir, "timeline", "paper.xml", "--format", "tsv", "-q");
         assertEquals(0, tsv.exitCode, tsv.stderr);
         String[] rows = tsv.out().split("\n");
-        assertEquals("start\tend\tviseme", rows[0]);
+        assertTrue(
+                rows[0].startsWith("# mobiface viseme cues, set facegen16@")
+                        && rows[0].contains("--format rhubarb-tsv"),
+                "says what it is: " + rows[0]);
+        assertEquals("start\tend\tviseme", rows[1]);
         JsonNode t = JSON.readTree(paper.stdout);
-        assertEquals(t.get("visemes").size(), rows.length - 1);
-        String[] first = rows[1].split("\t");
+        assertEquals(t.get("visemes").size(), rows.length - 2);
+        String[] first = rows[2].split("\t");
         assertEquals(3, first.length);
         assertEquals(t.get("visemes").get(0).get("viseme").asText(), first[2]);
     }
