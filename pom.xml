@@ -122,6 +122,21 @@
         <directory>emulator</directory>
         <targetPath>emulator</targetPath>
       </resource>
+      <!-- The web player's three.js: the pinned npm package (tools/web/package-lock.json),
+           installed by the npm-install profile below, never fetched at run time. -->
+      <resource>
+        <directory>tools/web/node_modules/three</directory>
+        <targetPath>org/mobiface/export/web/three</targetPath>
+        <includes>
+          <include>LICENSE</include>
+          <include>package.json</include>
+          <include>build/three.module.js</include>
+          <include>build/three.core.js</include>
+          <include>examples/jsm/loaders/GLTFLoader.js</include>
+          <include>examples/jsm/utils/BufferGeometryUtils.js</include>
+          <include>examples/jsm/utils/SkeletonUtils.js</include>
+        </includes>
+      </resource>
     </resources>
     <plugins>
       <!-- One formatter, applied by the build (AOSP style: 4 spaces). -->
@@ -307,4 +322,46 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- npm packages from the lock file (three.js for the web player; gltf-validator and
+         playwright-core for the tests), installed once: the profile is active while
+         tools/web/node_modules is missing. Needs node and npm (.ci/packages.txt). -->
+    <profile>
+      <id>npm-install</id>
+      <activation>
+        <file>
+          <missing>${basedir}/tools/web/node_modules/.package-lock.json</missing>
+        </file>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.5.0</version>
+            <executions>
+              <execution>
+                <id>npm-ci</id>
+                <phase>generate-resources</phase>
+                <goals>
+                  <goal>exec</goal>
+                </goals>
+                <configuration>
+                  <executable>npm</executable>
+                  <workingDirectory>${basedir}/tools/web</workingDirectory>
+                  <arguments>
+                    <argument>ci</argument>
+                    <argument>--no-audit</argument>
+                    <argument>--no-fund</argument>
+                    <argument>--ignore-scripts</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

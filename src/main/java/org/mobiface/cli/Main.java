@@ -26,6 +26,7 @@ import picocli.CommandLine.Spec;
             SayCommand.class,
             ModelCommand.class,
             SimplifyCommand.class,
+            ExportCommand.class,
             BenchCommand.class,
             CommandLine.HelpCommand.class
         })

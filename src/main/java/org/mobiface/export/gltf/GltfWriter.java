@@ -30,6 +30,10 @@ import org.mobiface.core.model.TextureCodec;
  * {@code {"id","vertex"}}; part names to {@code primitive.extras.name}; the exact Phong specular
  * colour and shininess to {@code material.extras} beside an approximate roughness.
  *
+ * <p>With a {@link MorphAnimation}, the file also holds one animation of the morph weights (glTF's
+ * {@code weights} path, LINEAR keys), which three.js plays as a {@code morphTargetInfluences} track
+ * and Blender imports as a shape-key action.
+ *
  * <p>{@code .gltf} embeds the buffer and images as base64 data: URIs (one self-contained file);
  * {@code .glb} puts them in the binary chunk. Output is deterministic. Stateless, thread-safe.
  */
@@ -43,7 +47,20 @@ public final class GltfWriter {
 
     /** A self-contained {@code .gltf} (JSON with data: URIs). */
     public static byte[] gltf(MorphMesh model, TextureCodec codec) {
-        Writer w = new Writer(model, codec, false);
+        return gltf(model, codec, null);
+    }
+
+    /** A binary {@code .glb}. */
+    public static byte[] glb(MorphMesh model, TextureCodec codec) {
+        return glb(model, codec, null);
+    }
+
+    /**
+     * A self-contained {@code .gltf} with the model and, if not null, one animation of its morph
+     * weights (its weights in the model's target order).
+     */
+    public static byte[] gltf(MorphMesh model, TextureCodec codec, MorphAnimation animation) {
+        Writer w = new Writer(model, codec, false, animation);
         w.build();
         ObjectNode buffer = w.root.putArray("buffers").addObject();
         byte[] bin = w.bin.toByteArray();
@@ -54,9 +71,9 @@ public final class GltfWriter {
         return w.json();
     }
 
-    /** A binary {@code .glb}. */
-    public static byte[] glb(MorphMesh model, TextureCodec codec) {
-        Writer w = new Writer(model, codec, true);
+    /** A binary {@code .glb} with the model and, if not null, one animation of its weights. */
+    public static byte[] glb(MorphMesh model, TextureCodec codec, MorphAnimation animation) {
+        Writer w = new Writer(model, codec, true, animation);
         w.build();
         byte[] bin = w.bin.toByteArray();
         w.root.putArray("buffers").addObject().put("byteLength", bin.length);
@@ -86,9 +103,11 @@ public final class GltfWriter {
         final ByteArrayOutputStream bin = new ByteArrayOutputStream();
         final ArrayNode views;
         final ArrayNode accessors;
+        final MorphAnimation animation;
 
-        Writer(MorphMesh model, TextureCodec codec, boolean glb) {
+        Writer(MorphMesh model, TextureCodec codec, boolean glb, MorphAnimation animation) {
             this.model = model;
+            this.animation = animation;
             this.mesh = model.base();
             this.codec = codec;
             this.glb = glb;
@@ -167,8 +186,71 @@ public final class GltfWriter {
                 }
             }
             root.putArray("meshes").add(m);
+            if (animation != null) {
+                animation();
+            }
             root.set("accessors", accessors);
             root.set("bufferViews", views);
+        }
+
+        /**
+         * One animation: a LINEAR {@code weights} channel for every node whose mesh has morph
+         * targets, all on one sampler (one key-time accessor, one weights accessor) since every
+         * such node here shows the model's one target list.
+         */
+        void animation() {
+            if (animation.targetCount() != model.targets().size()) {
+                throw new IllegalArgumentException(
+                        "the animation has "
+                                + animation.targetCount()
+                                + " weights per key, the model "
+                                + model.targets().size()
+                                + " targets");
+            }
+            float[] times = animation.times();
+            ObjectNode in = accessors.addObject();
+            in.put("bufferView", view(bytes(times, times.length), 0));
+            in.put("componentType", GltfAccessors.FLOAT);
+            in.put("count", times.length);
+            in.put("type", "SCALAR");
+            in.putArray("min").add(times[0]);
+            in.putArray("max").add(times[times.length - 1]);
+            int input = accessors.size() - 1;
+            float[] w = animation.weights();
+            ObjectNode outAcc = accessors.addObject();
+            outAcc.put("bufferView", view(bytes(w, w.length), 0));
+            outAcc.put("componentType", GltfAccessors.FLOAT);
+            outAcc.put("count", w.length);
+            outAcc.put("type", "SCALAR");
+            int output = accessors.size() - 1;
+
+            ObjectNode a = root.putArray("animations").addObject();
+            a.put("name", animation.name());
+            ArrayNode channels = a.putArray("channels");
+            ArrayNode nodes = (ArrayNode) root.get("nodes");
+            ArrayNode meshes = (ArrayNode) root.get("meshes");
+            for (int n = 0; n < nodes.size(); n++) {
+                if (!nodes.get(n).has("mesh")) {
+                    continue;
+                }
+                ArrayNode prims =
+                        (ArrayNode) meshes.get(nodes.get(n).get("mesh").asInt()).get("primitives");
+                if (prims.size() == 0 || !prims.get(0).has("targets")) {
+                    continue;
+                }
+                ObjectNode c = channels.addObject();
+                c.put("sampler", 0);
+                c.putObject("target").put("node", n).put("path", "weights");
+            }
+            a.putArray("samplers")
+                    .addObject()
+                    .put("input", input)
+                    .put("interpolation", "LINEAR")
+                    .put("output", output);
+            ObjectNode extras = animation.extras();
+            if (extras != null) {
+                a.set("extras", extras);
+            }
         }
 
         Map<String, Integer> materials() {
