@@ -27,6 +27,7 @@ import picocli.CommandLine.Spec;
             ModelCommand.class,
             SimplifyCommand.class,
             ExportCommand.class,
+            ServeCommand.class,
             BenchCommand.class,
             CommandLine.HelpCommand.class
         })

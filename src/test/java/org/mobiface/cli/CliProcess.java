@@ -76,14 +76,19 @@ final class CliProcess {
         return launch(main, jvmOptions, Path.of("."), stdin, env, args);
     }
 
-    private static CliProcess launch(
-            Class<?> main,
-            List<String> jvmOptions,
-            Path workDir,
-            byte[] stdin,
-            Map<String, String> env,
-            String... args)
-            throws IOException, InterruptedException {
+    /**
+     * Starts {@code mobiface ARGS} and returns it running (a server, say), stdout readable from the
+     * process, stderr discarded; the caller must destroy it.
+     */
+    static Process start(Path workDir, String... args) throws IOException {
+        return new ProcessBuilder(command(Main.class, List.of(), args))
+                .directory(workDir.toFile())
+                .redirectError(ProcessBuilder.Redirect.DISCARD)
+                .redirectInput(new File("/dev/null"))
+                .start();
+    }
+
+    private static List<String> command(Class<?> main, List<String> jvmOptions, String... args) {
         List<String> cmd = new ArrayList<>();
         cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
         cmd.add("-Xmx1g");
@@ -92,6 +97,18 @@ final class CliProcess {
         cmd.add(System.getProperty("java.class.path"));
         cmd.add(main.getName());
         cmd.addAll(Arrays.asList(args));
+        return cmd;
+    }
+
+    private static CliProcess launch(
+            Class<?> main,
+            List<String> jvmOptions,
+            Path workDir,
+            byte[] stdin,
+            Map<String, String> env,
+            String... args)
+            throws IOException, InterruptedException {
+        List<String> cmd = command(main, jvmOptions, args);
         Path out = Files.createTempFile("mobiface-out", ".bin");
         Path err = Files.createTempFile("mobiface-err", ".txt");
         try {

@@ -99,6 +99,42 @@ window.mobiface = {
       audio.currentTime = t;
     });
   },
+  /**
+   * Renders n frames as fast as the browser can (the animation stepped at 30 fps, each frame
+   * read back so the GPU work is counted) and returns frames per second. For benchmarks only.
+   */
+  bench(n) {
+    renderer.setAnimationLoop(null);
+    const gl = renderer.getContext();
+    const pixel = new Uint8Array(4);
+    const t0 = performance.now();
+    for (let i = 0; i < n; i++) {
+      mixer.setTime((i / 30) % clip.duration);
+      renderer.render(scene, camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    }
+    const seconds = (performance.now() - t0) / 1000;
+    renderer.setAnimationLoop(() => show(audio.currentTime));
+    return { frames: n, seconds, fps: n / seconds, width: canvas.width, height: canvas.height };
+  },
+  /**
+   * The gap between the inner lips on screen, in pixels: MPEG-4 feature points 2.2 (upper inner
+   * lip) and 2.3 (lower) of the mesh's extras, morphed as shown and projected by the camera.
+   */
+  mouthGap() {
+    const fps = ((gltf.parser.json.meshes[0] || {}).extras || {}).mobifaceFeaturePoints || [];
+    const vertex = (id) => (fps.find((f) => f.id === id) || {}).vertex;
+    const mesh = morphed[0];
+    if (!mesh || vertex('2.2') === undefined || vertex('2.3') === undefined) return null;
+    const onScreen = (v) => {
+      const p = mesh.getVertexPosition(v, new THREE.Vector3());
+      mesh.localToWorld(p).project(camera);
+      return [(p.x + 1) / 2 * canvas.width, (1 - p.y) / 2 * canvas.height];
+    };
+    const a = onScreen(vertex('2.2'));
+    const b = onScreen(vertex('2.3'));
+    return { upper: a, lower: b, pixels: Math.hypot(a[0] - b[0], a[1] - b[1]) };
+  },
   /** Every animated mesh's morph target weights by target name. */
   influences() {
     return morphed.map((m) => {
