@@ -6,8 +6,13 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
+import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.app.FrameTimings.Stage;
+import org.mobiface.core.app.MidletHost;
+import org.mobiface.core.app.RenderLoop;
+import org.mobiface.core.app.RiggedScene;
+import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.FrameTimings.Stage;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -63,17 +68,15 @@ public final class EmulatorSession {
             long framesDrawn, long framesDropped, double meanFps, String glPath, GlInfo glInfo) {}
 
     private final Settings settings;
-    private final List<MorphMesh> levels;
+    private final RiggedScene scene;
     private final TalkingHeadMidlet head;
     private final MidletHost host;
     private final Consumer<GlInfo> onGlReady;
-    private final Consumer<String> warnings;
     private final boolean fixedBlend;
 
     private volatile boolean quit;
     private volatile boolean wireframeWanted;
     private volatile boolean hudOn;
-    private volatile int levelWanted;
     private volatile String note;
     private volatile long noteUntil;
     private volatile RenderLoop loop;
@@ -83,9 +86,6 @@ public final class EmulatorSession {
     // Render thread only.
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
-    private TargetBinding binding;
-    private float[] modelWeights;
-    private int level = -1;
     private boolean wireframe;
     private int triangles;
     private final BufferedImage[] images = new BufferedImage[3];
@@ -121,19 +121,11 @@ public final class EmulatorSession {
             TalkingHeadMidlet head,
             Consumer<GlInfo> onGlReady,
             Consumer<String> warnings) {
-        if (startLevel < 0 || startLevel >= Math.max(levels.size(), 1)) {
-            throw new IllegalArgumentException("no level " + startLevel);
-        }
-        this.levelWanted = startLevel;
-        if (levels.isEmpty()) {
-            throw new IllegalArgumentException("no model");
-        }
         this.settings = settings;
-        this.levels = List.copyOf(levels);
+        this.scene = new RiggedScene(head, levels, startLevel, this::switchLevel, warnings);
         this.head = head;
         this.host = new MidletHost(head);
         this.onGlReady = onGlReady;
-        this.warnings = warnings;
         this.fixedBlend = settings.device().blending() == DeviceProfile.Blending.FIXED;
     }
 
@@ -223,14 +215,14 @@ public final class EmulatorSession {
     }
 
     private void renderUntilDone(long[] loopNanos) throws InterruptedException {
-        switchLevel(0);
+        scene.applyLevel();
         info = renderer.glInfo();
         onGlReady.accept(info);
         // The head starts speaking once GL is ready, so the first words are not spoken to a
         // black screen while the context is made.
         host.start();
         RenderLoop l =
-                new RenderLoop(head.clock(), head, this::renderFrame, settings.device().fpsCap());
+                new RenderLoop(head.clock(), scene, this::renderFrame, settings.device().fpsCap());
         loop = l;
         long t0 = System.nanoTime();
         hudAt = t0;
@@ -242,20 +234,13 @@ public final class EmulatorSession {
         }
     }
 
-    /**
-     * The loop's renderer: binds, renders offscreen, shows. Render thread; no per-frame garbage.
-     */
-    private void renderFrame(float[] animationWeights, FrameTimings timings) {
-        int wantedLevel = levelWanted % levels.size();
-        if (wantedLevel != level) {
-            switchLevel(wantedLevel);
-        }
+    /** The loop's renderer: renders offscreen, shows. Render thread; no per-frame garbage. */
+    private void renderFrame(float[] modelWeights, FrameTimings timings) {
         if (wireframeWanted != wireframe) {
             wireframe = wireframeWanted;
             renderer.setWireframe(wireframe);
         }
         long t0 = System.nanoTime();
-        binding.apply(animationWeights, modelWeights);
         BufferedImage image = images[nextImage];
         nextImage = (nextImage + 1) % images.length;
         // Blend, upload, draw and read back all happen inside render(); they are timed together.
@@ -278,8 +263,8 @@ public final class EmulatorSession {
         }
     }
 
-    private void switchLevel(int wanted) {
-        MorphMesh model = levels.get(wanted);
+    /** The scene's level change: a renderer for the level's model. Render thread. */
+    private void switchLevel(int wanted, MorphMesh model) {
         DeviceProfile d = settings.device();
         OffscreenRenderer next =
                 OffscreenRenderer.open(
@@ -289,16 +274,7 @@ public final class EmulatorSession {
         }
         renderer = next;
         renderer.setWireframe(wireframe);
-        binding = new TargetBinding(head.targetNames(), model);
-        modelWeights = new float[binding.modelTargetCount()];
         triangles = model.base().triangleCount();
-        if (level < 0) {
-            String w = binding.warning("the face model");
-            if (w != null) {
-                warnings.accept(w);
-            }
-        }
-        level = wanted;
     }
 
     private String glPath() {
@@ -329,8 +305,8 @@ public final class EmulatorSession {
                         settings.device().fpsCap(),
                         loop == null ? 0 : loop.framesDropped(),
                         triangles,
-                        level + 1,
-                        levels.size(),
+                        scene.level() + 1,
+                        scene.levelCount(),
                         fixedBlend ? "fixed" : "float",
                         settings.api().id() + (info == null ? "" : " " + info.profile()),
                         host.state() == MidletHost.State.PAUSED ? "  PAUSED" : "");
@@ -356,11 +332,11 @@ public final class EmulatorSession {
                 note(wireframeWanted ? "wireframe" : "filled");
             }
             case KeyEvent.VK_L -> {
-                if (levels.size() == 1) {
+                if (scene.levelCount() == 1) {
                     note("one level");
                 } else {
-                    levelWanted = (levelWanted + 1) % levels.size();
-                    note("level " + (levelWanted + 1) + " of " + levels.size());
+                    scene.requestLevel(scene.wantedLevel() + 1);
+                    note("level " + (scene.wantedLevel() + 1) + " of " + scene.levelCount());
                 }
             }
             case KeyEvent.VK_H -> {

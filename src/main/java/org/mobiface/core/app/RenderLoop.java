@@ -1,7 +1,7 @@
-package org.mobiface.emulator;
+package org.mobiface.core.app;
 
 import java.util.function.LongSupplier;
-import org.mobiface.emulator.FrameTimings.Stage;
+import org.mobiface.core.app.FrameTimings.Stage;
 
 /**
  * The GameCanvas-style loop the host owns: each tick reads the animation time from the clock, has
