@@ -60,6 +60,24 @@ final class ServeCommand implements Callable<Integer> {
         if (port < 0 || port > 65535) {
             throw InvalidInputException.inField("command line", "--port", "expected 0 to 65535");
         }
+        HttpServer server = start(dir, port);
+        Path root = dir.toAbsolutePath().normalize().toRealPath();
+        String page = Files.isRegularFile(root.resolve("index.html")) ? "index.html" : "";
+        // The one line a script waits for (tests read the port from it).
+        System.out.println(
+                "mobiface: serving "
+                        + root
+                        + " at http://127.0.0.1:"
+                        + server.getAddress().getPort()
+                        + "/"
+                        + page);
+        System.out.flush();
+        new CountDownLatch(1).await(); // until the process is stopped
+        return 0;
+    }
+
+    /** Starts serving {@code dir} on 127.0.0.1:{@code port} (0: any free port); stop() ends it. */
+    static HttpServer start(Path dir, int port) throws IOException {
         Path root = dir.toAbsolutePath().normalize().toRealPath();
         HttpServer server;
         try {
@@ -73,20 +91,16 @@ final class ServeCommand implements Callable<Integer> {
                     "cannot listen on 127.0.0.1:" + port + ": " + e.getMessage());
         }
         server.createContext("/", exchange -> handle(root, exchange));
-        server.setExecutor(Executors.newFixedThreadPool(4));
+        server.setExecutor(
+                Executors.newFixedThreadPool(
+                        4,
+                        r -> {
+                            Thread t = new Thread(r, "mobiface-serve");
+                            t.setDaemon(true);
+                            return t;
+                        }));
         server.start();
-        String page = Files.isRegularFile(root.resolve("index.html")) ? "index.html" : "";
-        // The one line a script waits for (tests read the port from it).
-        System.out.println(
-                "mobiface: serving "
-                        + root
-                        + " at http://127.0.0.1:"
-                        + server.getAddress().getPort()
-                        + "/"
-                        + page);
-        System.out.flush();
-        new CountDownLatch(1).await(); // until the process is stopped
-        return 0;
+        return server;
     }
 
     private static void handle(Path root, HttpExchange x) throws IOException {

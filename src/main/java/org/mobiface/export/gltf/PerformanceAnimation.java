@@ -4,13 +4,12 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.List;
-import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
-import org.mobiface.emulator.TargetBinding;
 
 /**
  * Samples a {@link Performance} into a {@link MorphAnimation} of one model's own targets: one key
@@ -19,8 +18,8 @@ import org.mobiface.emulator.TargetBinding;
  * speech WAV that goes beside the file (glTF has no ratified audio), and carry the words and
  * emotion spans for captions.
  *
- * <p>This is the one place that binds animation weights to the model for export. Stateless,
- * thread-safe.
+ * <p>The per-frame step is the core's {@link RiggedAnimation} (evaluate, then bind to the model's
+ * own targets), the same as render and the emulator use. Stateless, thread-safe.
  */
 public final class PerformanceAnimation {
     private PerformanceAnimation() {}
@@ -37,22 +36,19 @@ public final class PerformanceAnimation {
             String name,
             String audioUri,
             List<String> warnings) {
-        FaceAnimation anim = performance.animation();
-        TargetBinding binding = new TargetBinding(anim.targetNames(), model);
-        String warning = binding.warning("the model");
+        RiggedAnimation rigged = new RiggedAnimation(performance.animation(), model);
+        String warning = rigged.warning("the model");
         if (warning != null) {
             warnings.add(warning);
         }
         int keys = Math.max(1, performance.frameCount(fps));
-        int targets = binding.modelTargetCount();
+        int targets = rigged.targetCount();
         float[] times = new float[keys];
         float[] weights = new float[keys * targets];
-        float[] animWeights = new float[anim.targetCount()];
         float[] modelWeights = new float[targets];
         for (int k = 0; k < keys; k++) {
             double t = Performance.frameTime(k, fps);
-            anim.evaluate(t, animWeights);
-            binding.apply(animWeights, modelWeights);
+            rigged.evaluate(t, modelWeights);
             times[k] = (float) t;
             System.arraycopy(modelWeights, 0, weights, k * targets, targets);
         }
