@@ -208,21 +208,9 @@ public final class GltfWriter {
                                 + " targets");
             }
             float[] times = animation.times();
-            ObjectNode in = accessors.addObject();
-            in.put("bufferView", view(bytes(times, times.length), 0));
-            in.put("componentType", GltfAccessors.FLOAT);
-            in.put("count", times.length);
-            in.put("type", "SCALAR");
-            in.putArray("min").add(times[0]);
-            in.putArray("max").add(times[times.length - 1]);
-            int input = accessors.size() - 1;
+            int input = floatAccessor(times, times.length, "SCALAR", 0, true);
             float[] w = animation.weights();
-            ObjectNode outAcc = accessors.addObject();
-            outAcc.put("bufferView", view(bytes(w, w.length), 0));
-            outAcc.put("componentType", GltfAccessors.FLOAT);
-            outAcc.put("count", w.length);
-            outAcc.put("type", "SCALAR");
-            int output = accessors.size() - 1;
+            int output = floatAccessor(w, w.length, "SCALAR", 0, false);
 
             ObjectNode a = root.putArray("animations").addObject();
             a.put("name", animation.name());
@@ -357,7 +345,7 @@ public final class GltfWriter {
         }
 
         int floatAccessor(float[] data, int n, String type, int target, boolean minMax) {
-            int comps = type.equals("VEC2") ? 2 : 3;
+            int comps = type.equals("SCALAR") ? 1 : type.equals("VEC2") ? 2 : 3;
             ObjectNode a = accessors.addObject();
             a.put("bufferView", view(bytes(data, n * comps), target));
             a.put("componentType", GltfAccessors.FLOAT);
