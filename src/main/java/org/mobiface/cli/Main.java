@@ -28,6 +28,8 @@ import picocli.CommandLine.Spec;
             SayCommand.class,
             ModelCommand.class,
             SimplifyCommand.class,
+            ExportCommand.class,
+            ServeCommand.class,
             BenchCommand.class,
             CommandLine.HelpCommand.class
         })
