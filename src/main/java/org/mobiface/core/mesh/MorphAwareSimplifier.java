@@ -632,6 +632,39 @@ public final class MorphAwareSimplifier {
         }
     }
 
+    /**
+     * A collapse's wedge map: each vertex index (wedge) of the removed position vertex u goes to
+     * the index of the kept vertex v it shares a triangle with, so UV seams survive the collapse.
+     * Filled by the check, read by the collapse. A few entries; linear search. Not thread-safe.
+     */
+    private static final class WedgeMap {
+        int[] from = new int[8];
+        int[] to = new int[8];
+        int size;
+
+        void clear() {
+            size = 0;
+        }
+
+        int find(int wedge) {
+            for (int m = 0; m < size; m++) {
+                if (from[m] == wedge) {
+                    return m;
+                }
+            }
+            return -1;
+        }
+
+        void add(int wedge, int into) {
+            if (size == from.length) {
+                from = Arrays.copyOf(from, size * 2);
+                to = Arrays.copyOf(to, size * 2);
+            }
+            from[size] = wedge;
+            to[size++] = into;
+        }
+    }
+
     /** A binary min-heap of collapse candidates on primitive arrays, ordered by (cost, u, v). */
     private static final class CollapseQueue {
         private double[] cost = new double[1024];
@@ -782,9 +815,8 @@ public final class MorphAwareSimplifier {
         final Ring ringU = new Ring();
         final Ring ringV = new Ring();
         final Ring ringW = new Ring();
-        int[] wedgeFrom = new int[8];
-        int[] wedgeTo = new int[8];
-        int wedgeMapSize;
+        final WedgeMap edgeWedges = new WedgeMap();
+        final WedgeMap partnerWedges = new WedgeMap();
 
         float[] texCoords; // null, or the input's with texture poles welded
         int weldedPoles;
@@ -1595,7 +1627,7 @@ public final class MorphAwareSimplifier {
                 }
                 int pu = partner[u];
                 int pv = pu >= 0 ? partner[v] : -1;
-                if (!canCollapse(u, v)) {
+                if (!canCollapse(u, v, edgeWedges)) {
                     continue;
                 }
                 int removes = trianglesOnEdge(u, v);
@@ -1603,7 +1635,7 @@ public final class MorphAwareSimplifier {
                     if (pv < 0 || removed[pu] || removed[pv] || !independent(u, v, pu, pv)) {
                         continue;
                     }
-                    if (!canCollapse(pu, pv)) {
+                    if (!canCollapse(pu, pv, partnerWedges)) {
                         continue;
                     }
                     removes += trianglesOnEdge(pu, pv);
@@ -1611,12 +1643,11 @@ public final class MorphAwareSimplifier {
                 if (liveTriangles - removes < low) {
                     continue;
                 }
-                // canCollapse(pu, pv) overwrote the wedge map; rebuild it for (u, v) first.
-                canCollapse(u, v);
-                apply(u, v);
+                // The pairs are independent (no shared ring), so collapsing (u, v) leaves the
+                // partner's triangles and thus its wedge map as canCollapse found them.
+                apply(u, v, edgeWedges);
                 if (pu >= 0) {
-                    canCollapse(pu, pv);
-                    apply(pu, pv);
+                    apply(pu, pv, partnerWedges);
                 }
                 double covered = vertexArea[v] + (pu >= 0 ? vertexArea[pv] : 0);
                 largestError =
@@ -1714,9 +1745,11 @@ public final class MorphAwareSimplifier {
          * Whether u may collapse into v now: direction allowed by the vertex kinds, the link
          * condition (every common neighbour is the apex of a triangle on the edge), no apex left
          * with too few edges, a consistent wedge map, and no triangle of u's fan degenerate or
-         * turned over in any pose. Leaves the wedge map of u in wedgeFrom/wedgeTo.
+         * turned over in any pose. A check: it changes nothing of the mesh or the queue; it writes
+         * only the ring scratch and {@code wedges}, which receives u's wedge map for {@link #apply}
+         * (valid when it returns true).
          */
-        private boolean canCollapse(int u, int v) {
+        private boolean canCollapse(int u, int v, WedgeMap wedges) {
             if (lock[u] != 0) {
                 return false;
             }
@@ -1743,7 +1776,7 @@ public final class MorphAwareSimplifier {
                 }
             }
             // Wedge map: each vertex index of u goes to the index of v it shares a triangle with.
-            wedgeMapSize = 0;
+            wedges.clear();
             int[] list = vertexTris[u];
             for (int k = 0; k < vertexTriCount[u]; k++) {
                 int t = list[k];
@@ -1753,18 +1786,13 @@ public final class MorphAwareSimplifier {
                 }
                 int from = tri[3 * t + cornerOf(t, u)];
                 int to = tri[3 * t + cv];
-                int m = findWedge(from);
+                int m = wedges.find(from);
                 if (m >= 0) {
-                    if (wedgeTo[m] != to) {
+                    if (wedges.to[m] != to) {
                         return false;
                     }
                 } else {
-                    if (wedgeMapSize == wedgeFrom.length) {
-                        wedgeFrom = Arrays.copyOf(wedgeFrom, wedgeMapSize * 2);
-                        wedgeTo = Arrays.copyOf(wedgeTo, wedgeMapSize * 2);
-                    }
-                    wedgeFrom[wedgeMapSize] = from;
-                    wedgeTo[wedgeMapSize++] = to;
+                    wedges.add(from, to);
                 }
             }
             double minCross = 2 * DEGENERATE_AREA * diag * diag;
@@ -1774,12 +1802,12 @@ public final class MorphAwareSimplifier {
                     continue;
                 }
                 int c = cornerOf(t, u);
-                if (findWedge(tri[3 * t + c]) < 0) {
+                if (wedges.find(tri[3 * t + c]) < 0) {
                     return false; // a sector of u that does not reach the edge
                 }
                 int a = tri[3 * t + (c + 1) % 3];
                 int b = tri[3 * t + (c + 2) % 3];
-                int vw = wedgeTo[findWedge(tri[3 * t + c])];
+                int vw = wedges.to[wedges.find(tri[3 * t + c])];
                 for (int p = 0; p < poses; p++) {
                     if (turnsOver(p, u, v, a, b, minCross) || facesAway(p, vw, a, b)) {
                         return false;
@@ -1787,15 +1815,6 @@ public final class MorphAwareSimplifier {
                 }
             }
             return true;
-        }
-
-        private int findWedge(int from) {
-            for (int m = 0; m < wedgeMapSize; m++) {
-                if (wedgeFrom[m] == from) {
-                    return m;
-                }
-            }
-            return -1;
         }
 
         private boolean isApex(int u, int v, int w) {
@@ -1857,8 +1876,10 @@ public final class MorphAwareSimplifier {
             return ox * nx + oy * ny + oz * nz <= FLIP_COS * ol * nl;
         }
 
-        /** Removes position vertex u into v (wedge map already computed), and sums quadrics. */
-        private void apply(int u, int v) {
+        /**
+         * Removes position vertex u into v by the wedge map canCollapse made, and sums quadrics.
+         */
+        private void apply(int u, int v, WedgeMap wedges) {
             int[] list = vertexTris[u];
             int n = vertexTriCount[u];
             for (int k = 0; k < n; k++) {
@@ -1874,7 +1895,7 @@ public final class MorphAwareSimplifier {
                     }
                 } else {
                     int c = cornerOf(t, u);
-                    tri[3 * t + c] = wedgeTo[findWedge(tri[3 * t + c])];
+                    tri[3 * t + c] = wedges.to[wedges.find(tri[3 * t + c])];
                     addTriangle(v, t);
                 }
             }
