@@ -13,11 +13,7 @@ import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.AllocationMeter;
-import org.mobiface.core.mesh.Material;
-import org.mobiface.core.mesh.Mesh;
-import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.ScriptedSynthesizer;
 import org.mobiface.core.viseme.VisemeSets;
@@ -35,23 +31,9 @@ class RiggedAnimationTest {
                 .animation();
     }
 
-    /** A one-triangle model with the given targets, in that order. */
+    /** TargetBindingTest's one-triangle model with the given targets, in that order. */
     private static MorphMesh model(List<String> targets) {
-        Mesh base =
-                new Mesh(
-                        new float[] {0, 0, 0, 1, 0, 0, 0, 1, 0},
-                        new float[] {0, 0, 1, 0, 0, 1, 0, 0, 1},
-                        new float[6],
-                        List.of(new MeshPart("skin", "skin", new int[] {0, 1, 2})),
-                        List.of(
-                                new Material(
-                                        "skin", new float[] {1, 1, 1, 1}, new float[3], 0, null)),
-                        Collections.emptyList());
-        List<MorphTarget> ts = new ArrayList<>();
-        for (String t : targets) {
-            ts.add(new MorphTarget(t, new int[] {0}, new float[] {0, 0, 1}, new float[3]));
-        }
-        return new MorphMesh(base, ts, Collections.emptyList());
+        return TargetBindingTest.model(targets.toArray(new String[0]));
     }
 
     @Test

@@ -14,7 +14,8 @@ import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 
 class TargetBindingTest {
-    private static MorphMesh model(String... targets) {
+    /** A one-triangle model whose targets each move vertex 0 by +Z. */
+    static MorphMesh model(String... targets) {
         Mesh base =
                 new Mesh(
                         new float[] {0, 0, 0, 1, 0, 0, 0, 1, 0},
