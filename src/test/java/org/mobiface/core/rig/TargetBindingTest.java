@@ -13,9 +13,9 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 
-class TargetBindingTest {
+public class TargetBindingTest {
     /** A one-triangle model whose targets each move vertex 0 by +Z. */
-    static MorphMesh model(String... targets) {
+    public static MorphMesh model(String... targets) {
         Mesh base =
                 new Mesh(
                         new float[] {0, 0, 0, 1, 0, 0, 0, 1, 0},
