@@ -18,6 +18,7 @@ import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.ContactSheet;
 import org.mobiface.export.ImageTextures;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.OutputPaths;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
@@ -32,10 +33,10 @@ import picocli.CommandLine.Option;
         name = "assets",
         mixinStandardHelpOptions = true,
         description = {
-            "Rebuilds the default head's assets: the master model (.mfm, .glb), its levels of",
-            "detail (lod/default-head-N.mfm for N = 922, 552, 304, 193, 137), its textures, and",
-            "the contact sheet; model files and textures are byte-for-byte reproducible",
-            "(MANIFEST.sha256)."
+            "Rebuilds the default head's assets from the project's own generator.",
+            "The master model (.mfm, .glb), its levels of detail (lod/default-head-N.mfm for N ="
+                    + " 922, 552, 304, 193, 137), its textures, and the contact sheet; model"
+                    + " files and textures are byte-for-byte reproducible (MANIFEST.sha256)."
         })
 final class AssetsCommand implements Callable<Integer> {
     static final String MASTER = "default-head";
@@ -58,7 +59,9 @@ final class AssetsCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Path dir = output != null ? output : FaceModels.home().resolve("assets");
+        Path dir =
+                OutputPaths.folder(output != null ? output : FaceModels.home().resolve("assets"));
+        // Sub-folders of the output are ours to make.
         Files.createDirectories(dir.resolve("textures"));
         MorphMesh head = FaceModels.defaultHead();
         Map<String, Path> manifest = new LinkedHashMap<>();

@@ -28,6 +28,7 @@ import org.mobiface.emulator.TargetBinding;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.Figure11Chart;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.OutputPaths;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -43,10 +44,12 @@ import picocli.CommandLine.Option;
         name = "lod",
         mixinStandardHelpOptions = true,
         description = {
-            "The paper's figure 11: animation start-up time (JVM start to first frame, one child"
-                    + " process per run) and frames per second against triangle count, plus model"
-                    + " memory, for the default head at 120 to 950 triangles under the nokia-n95"
-                    + " profile (ES 1.1 offscreen, fixed point).",
+            "Measures the paper's figure 11: start-up time and frames per second against"
+                    + " triangles.",
+            "Animation start-up time (JVM start to first frame, one child process per run) and"
+                    + " frames per second against triangle count, plus model memory, for the"
+                    + " default head at 120 to 950 triangles under the nokia-n95 profile (ES 1.1"
+                    + " offscreen, fixed point).",
             "Writes a CSV and a PNG chart; prints a Markdown table. Needs OpenGL (a display or"
                     + " xvfb-run)."
         })
@@ -100,6 +103,10 @@ final class BenchLodCommand implements Callable<Integer> {
         if (runs < 1 || runs > 20) {
             throw InvalidInputException.inField("command line", "--runs", "expected 1 to 20");
         }
+        Path csvOut = csv != null ? csv : Paths.get("figure11.csv");
+        Path png = chart != null ? chart : FaceModels.home().resolve("docs/figure11.png");
+        OutputPaths.checkFile(csvOut);
+        OutputPaths.checkFile(png);
         Path text = script != null ? script : FaceModels.home().resolve("examples/paper.xml");
         Script parsed = ScriptParser.parse(text.toString(), Files.readAllBytes(text));
         DeviceProfile n95 = DeviceProfile.find("nokia-n95");
@@ -133,12 +140,16 @@ final class BenchLodCommand implements Callable<Integer> {
         }
         double[][] startup = new double[counts.size()][runs];
         double[][] fps = new double[counts.size()][runs];
-        for (int r = 0; r < runs; r++) {
-            for (int i = 0; i < counts.size(); i++) {
-                String line = child(files.get(i), weights, n95);
-                startup[i][r] = value(line, "startupMillis");
-                fps[i][r] = value(line, "fps");
+        try {
+            for (int r = 0; r < runs; r++) {
+                for (int i = 0; i < counts.size(); i++) {
+                    String line = child(files.get(i), weights, n95);
+                    startup[i][r] = value(line, "startupMillis");
+                    fps[i][r] = value(line, "fps");
+                }
             }
+        } finally {
+            AtomicFiles.deleteTree(work);
         }
         for (int i = 0; i < counts.size(); i++) {
             MorphMesh level = levels.get(i);
@@ -168,9 +179,7 @@ final class BenchLodCommand implements Callable<Integer> {
                             s,
                             f));
         }
-        Path csvOut = csv != null ? csv : Paths.get("figure11.csv");
         AtomicFiles.write(csvOut, table.toString().getBytes(StandardCharsets.UTF_8));
-        Path png = chart != null ? chart : FaceModels.home().resolve("docs/figure11.png");
         figure.writePng(png, 800, 900);
         System.err.println("mobiface: bench lod: wrote " + csvOut + " and " + png);
         return 0;

@@ -24,6 +24,7 @@ import org.mobiface.core.model.TargetRoles;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.export.ContactSheet;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.OutputPaths;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -33,7 +34,9 @@ import picocli.CommandLine.Parameters;
 @Command(
         name = "model",
         mixinStandardHelpOptions = true,
-        description = "Face models: info, mouth measurements, conversion, contact sheet, assets.",
+        description =
+                "Looks at, measures, converts and pictures face models (info, mouth, convert,"
+                        + " sheet, assets).",
         subcommands = {
             ModelCommand.Info.class,
             ModelCommand.Mouth.class,
@@ -68,9 +71,9 @@ final class ModelCommand implements Runnable {
             name = "info",
             mixinStandardHelpOptions = true,
             description = {
-                "Vertices, triangles, parts, targets, roles and feature points of a model, and",
-                "the bytes it takes in the compact binary format against a naive set of dense",
-                "float meshes (one per target)."
+                "Describes a model: vertices, triangles, parts, targets, roles and feature points.",
+                "Also the bytes it takes in the compact binary format against a naive set of"
+                        + " dense float meshes (one per target)."
             })
     static final class Info implements Callable<Integer> {
         @Mixin ModelArgument model;
@@ -190,9 +193,9 @@ final class ModelCommand implements Runnable {
             name = "mouth",
             mixinStandardHelpOptions = true,
             description = {
-                "Per target at weight 1: mouth open (inner-lip distance / MNS0) and width"
-                        + " (lip-corner distance / MW0),",
-                "measured at the MPEG-4 feature points 2.2/2.3 and 8.3/8.4."
+                "Measures the mouth of every target at weight 1: how open and how wide.",
+                "Open is the inner-lip distance / MNS0, width the lip-corner distance / MW0,"
+                        + " measured at the MPEG-4 feature points 2.2/2.3 and 8.3/8.4."
             })
     static final class Mouth implements Callable<Integer> {
         @Mixin ModelArgument model;
@@ -282,9 +285,14 @@ final class ModelCommand implements Runnable {
         @Override
         public Integer call() throws IOException {
             List<String> warnings = new ArrayList<>();
+            String f = format != null ? format : formatOf(out);
+            if (f.equals("objset")) {
+                OutputPaths.checkFolder(out);
+            } else {
+                OutputPaths.checkFile(out);
+            }
             MorphMesh m = FaceModels.read(in, warnings);
             warnAll(warnings);
-            String f = format != null ? format : formatOf(out);
             ModelFiles.write(m, out, f);
             System.err.printf(
                     Locale.ROOT,
@@ -351,6 +359,7 @@ final class ModelCommand implements Runnable {
         public Integer call() throws IOException {
             GlApi api = GlApi.parse(gl);
             int[] wh = parseSize(cell, "--cell");
+            OutputPaths.checkFile(output);
             MorphMesh m = model.read();
             ContactSheet.write(m, output, api, wh[0], wh[1], 0.0);
             System.err.printf(

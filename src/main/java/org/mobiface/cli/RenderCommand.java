@@ -20,6 +20,7 @@ import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlUnavailableException;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 import org.mobiface.export.ContactSheet;
+import org.mobiface.export.OutputPaths;
 import org.mobiface.export.VideoEncoder;
 import org.mobiface.export.WavFiles;
 import picocli.CommandLine.Command;
@@ -101,6 +102,13 @@ final class RenderCommand implements Callable<Integer> {
             throw InvalidInputException.inField(
                     "command line", "-o", "expected a .mp4 file name, got " + output);
         }
+        OutputPaths.checkFile(output);
+        if (wav != null) {
+            OutputPaths.checkFile(wav);
+        }
+        if (framesDir != null) {
+            OutputPaths.checkFolder(framesDir);
+        }
         DeviceProfile profile = deviceOptions.profile();
         GlApi api = deviceOptions.glApi(profile);
         Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
@@ -138,7 +146,7 @@ final class RenderCommand implements Callable<Integer> {
             }
         }
         if (keepFrames != null) {
-            Files.createDirectories(keepFrames);
+            OutputPaths.folder(keepFrames);
         }
         Path wavForVideo =
                 keepWav != null

@@ -20,6 +20,7 @@ import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.HeadLevels;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.OutputPaths;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -35,14 +36,15 @@ import picocli.CommandLine.Parameters;
             "Makes levels of detail of a face model with the morph-aware simplifier: one model per"
                     + " level, every morph target kept valid.",
             "The report gives, per level and per pose (neutral and each target at weight 1), the"
-                    + " two-sided Hausdorff and RMS distance to the full model in % of its"
+                    + " two-sided Hausdorff and RMS distance to the full model in %% of its"
                     + " bounding-box diagonal, with triangles, vertices, memory bytes and time."
         },
         footer = {
             "",
-            "The default head keeps every part while the budget allows; below that the eye sockets,",
-            "tongue and teeth are left out in that order (the mouth cavity never is). A level the",
-            "mesh cannot reach is written at the smallest count reached, with a note (best effort).",
+            "The default head keeps every part while the budget allows; below that the eye"
+                    + " sockets, tongue and teeth are left out in that order (the mouth cavity"
+                    + " never is). A level the mesh cannot reach is written at the smallest count"
+                    + " reached, with a note (best effort).",
             "",
             "Examples:",
             "  mobiface simplify -t 922,552,304,193,137 -o lod --report lod/report.json",
@@ -129,6 +131,12 @@ final class SimplifyCommand implements Callable<Integer> {
             throw InvalidInputException.inField(
                     "command line", "--samples", "expected 0 to 1000000, got " + samples);
         }
+        OutputPaths.checkFolder(output);
+        if (report != null
+                && !output.toAbsolutePath().equals(report.toAbsolutePath().getParent())) {
+            // (A report inside the output folder is checked once that folder exists.)
+            OutputPaths.checkFile(report);
+        }
         List<String> warnings = new ArrayList<>();
         boolean isDefault = FaceModels.isDefault(model);
         MorphMesh full = FaceModels.read(model, warnings);
@@ -162,7 +170,7 @@ final class SimplifyCommand implements Callable<Integer> {
                                                 .build());
                 MorphMesh level = isDefault ? HeadLevels.tuckEyes(r.mesh()) : r.mesh();
                 double seconds = (System.nanoTime() - t0) / 1e9;
-                Path out = output.resolve(name + "-" + n + extension());
+                Path out = OutputPaths.folder(output).resolve(name + "-" + n + extension());
                 ModelFiles.write(level, out, format);
                 List<PoseDistances.Pose> poses = PoseDistances.measure(full, level, samples, 1);
                 if (!quiet) {
@@ -223,10 +231,6 @@ final class SimplifyCommand implements Callable<Integer> {
         }
         json.write('\n');
         if (report != null) {
-            Path parent = report.toAbsolutePath().getParent();
-            if (parent != null) {
-                java.nio.file.Files.createDirectories(parent);
-            }
             AtomicFiles.write(report, json.toByteArray());
         }
         return 0;

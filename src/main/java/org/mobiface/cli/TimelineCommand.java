@@ -16,6 +16,7 @@ import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.MouthOfModel;
+import org.mobiface.export.OutputPaths;
 import org.mobiface.export.TimelineWriter;
 import org.mobiface.export.WavFiles;
 import picocli.CommandLine.Command;
@@ -92,6 +93,12 @@ final class TimelineCommand implements Callable<Integer> {
         if (fps < 1 || fps > 240) {
             throw InvalidInputException.inField(
                     "command line", "--fps", "expected 1 to 240, got " + fps);
+        }
+        if (output != null) {
+            OutputPaths.checkFile(output);
+        }
+        if (wav != null) {
+            OutputPaths.checkFile(wav);
         }
         Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
         VisemeSet set =

@@ -4,13 +4,9 @@ import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
-import java.nio.file.AtomicMoveNotSupportedException;
-import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.nio.file.attribute.PosixFilePermissions;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -84,8 +80,6 @@ public final class ModelFiles {
      */
     public static void write(MorphMesh m, Path out, String format) throws IOException {
         Path abs = out.toAbsolutePath();
-        Path dir = abs.getParent();
-        Files.createDirectories(dir);
         switch (format) {
             case "objset" -> writeFolder(ObjSetWriter.write(m, ImageTextures.INSTANCE), abs);
             case "gltf" -> writeFile(GltfWriter.gltf(m, ImageTextures.INSTANCE), abs);
@@ -122,7 +116,13 @@ public final class ModelFiles {
      * non-empty one atomically).
      */
     static void writeFolder(Map<String, byte[]> files, Path target) throws IOException {
-        Path tmp = Files.createTempDirectory(target.getParent(), "." + target.getFileName() + ".");
+        OutputPaths.checkFolder(target);
+        Path tmp;
+        try {
+            tmp = Files.createTempDirectory(target.getParent(), "." + target.getFileName() + ".");
+        } catch (IOException e) {
+            throw OutputPaths.cannotWrite(target, e);
+        }
         Path old = null;
         try {
             if (Files.getFileStore(tmp).supportsFileAttributeView("posix")) {
@@ -133,45 +133,17 @@ public final class ModelFiles {
                 Files.write(tmp.resolve(e.getKey()), e.getValue());
             }
             if (Files.exists(target)) {
-                if (!Files.isDirectory(target)) {
-                    throw InvalidInputException.of(target.toString(), "exists and is not a folder");
-                }
                 old =
                         target.resolveSibling(
                                 "." + target.getFileName() + ".old-" + System.nanoTime());
-                move(target, old);
+                AtomicFiles.moveOver(target, old);
             }
-            move(tmp, target);
+            AtomicFiles.moveOver(tmp, target);
         } finally {
-            deleteTree(tmp);
+            AtomicFiles.deleteTree(tmp);
             if (old != null) {
-                deleteTree(old);
+                AtomicFiles.deleteTree(old);
             }
         }
-    }
-
-    private static void move(Path from, Path to) throws IOException {
-        try {
-            Files.move(
-                    from, to, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-        } catch (AtomicMoveNotSupportedException e) {
-            Files.move(from, to, StandardCopyOption.REPLACE_EXISTING);
-        }
-    }
-
-    private static void deleteTree(Path p) throws IOException {
-        if (!Files.exists(p)) {
-            return;
-        }
-        if (Files.isDirectory(p)) {
-            List<Path> children = new ArrayList<>();
-            try (DirectoryStream<Path> ds = Files.newDirectoryStream(p)) {
-                ds.forEach(children::add);
-            }
-            for (Path c : children) {
-                deleteTree(c);
-            }
-        }
-        Files.delete(p);
     }
 }

@@ -4,10 +4,8 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -65,7 +63,7 @@ public final class VideoEncoder implements AutoCloseable {
                     "H.264 in yuv420p needs even sizes: " + width + "x" + height);
         }
         this.target = mp4.toAbsolutePath();
-        Files.createDirectories(target.getParent());
+        OutputPaths.checkFile(target);
         this.tmp = target.resolveSibling("." + target.getFileName() + ".tmp.mp4");
         this.frameBytes = width * height * 4;
         List<String> cmd = new ArrayList<>();
@@ -169,13 +167,9 @@ public final class VideoEncoder implements AutoCloseable {
             throw new IOException("ffmpeg failed (exit " + rc + "): " + ffmpegLog());
         }
         try {
-            Files.move(
-                    tmp,
-                    target,
-                    StandardCopyOption.ATOMIC_MOVE,
-                    StandardCopyOption.REPLACE_EXISTING);
-        } catch (AtomicMoveNotSupportedException e) {
-            Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
+            AtomicFiles.moveOver(tmp, target);
+        } finally {
+            Files.deleteIfExists(tmp);
         }
         finished = true;
     }

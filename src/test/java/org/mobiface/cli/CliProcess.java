@@ -57,7 +57,35 @@ final class CliProcess {
      */
     static CliProcess run(Path workDir, byte[] stdin, Map<String, String> env, String... args)
             throws IOException, InterruptedException {
-        return launch(Main.class, List.of("-Djava.awt.headless=true"), workDir, stdin, env, args);
+        return launch(
+                List.of(),
+                Main.class,
+                List.of("-Djava.awt.headless=true"),
+                workDir,
+                stdin,
+                env,
+                args);
+    }
+
+    /**
+     * As a user without root's power to write anywhere: when the tests run as root (CI,
+     * containers), the child runs without the capabilities that bypass file permissions ({@code
+     * setpriv} from util-linux), so that a read-only folder is read-only to it too.
+     */
+    static CliProcess runUnprivileged(Path workDir, String... args)
+            throws IOException, InterruptedException {
+        List<String> prefix =
+                "root".equals(System.getProperty("user.name"))
+                        ? List.of("setpriv", "--bounding-set=-dac_override,-dac_read_search")
+                        : List.of();
+        return launch(
+                prefix,
+                Main.class,
+                List.of("-Djava.awt.headless=true"),
+                workDir,
+                null,
+                Map.of(),
+                args);
     }
 
     /**
@@ -73,10 +101,11 @@ final class CliProcess {
             throws IOException, InterruptedException {
         Map<String, String> env = new HashMap<>();
         unsetEnv.forEach(k -> env.put(k, null));
-        return launch(main, jvmOptions, Path.of("."), stdin, env, args);
+        return launch(List.of(), main, jvmOptions, Path.of("."), stdin, env, args);
     }
 
     private static CliProcess launch(
+            List<String> prefix,
             Class<?> main,
             List<String> jvmOptions,
             Path workDir,
@@ -84,7 +113,7 @@ final class CliProcess {
             Map<String, String> env,
             String... args)
             throws IOException, InterruptedException {
-        List<String> cmd = new ArrayList<>();
+        List<String> cmd = new ArrayList<>(prefix);
         cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
         cmd.add("-Xmx1g");
         cmd.addAll(jvmOptions);
