@@ -40,7 +40,7 @@ import picocli.CommandLine.Option;
 @Command(
         name = "bench",
         mixinStandardHelpOptions = true,
-        description = "Measure the pipeline; prints a Markdown table for BENCHMARKS.md.",
+        description = "Measures the pipeline and prints Markdown tables for BENCHMARKS.md.",
         subcommands = {
             BenchCommand.Pipeline.class,
             BenchCommand.Blend.class,
@@ -72,10 +72,11 @@ final class BenchCommand implements Runnable {
             name = "pipeline",
             mixinStandardHelpOptions = true,
             description = {
-                "FreeTTS synthesis time and real-time factor for a long paragraph (cold, warm),",
-                "the time the rest of the pipeline adds (visemes, animation, every frame's",
-                "weights, JSON) as a ratio to synthesis, and the whole-process time of",
-                "'mobiface timeline' on the paper's sample."
+                "Times speech synthesis and the rest of the pipeline on a long paragraph.",
+                "FreeTTS synthesis time and real-time factor (cold, warm), the time the rest of"
+                        + " the pipeline adds (visemes, animation, every frame's weights, JSON) as"
+                        + " a ratio to synthesis, and the whole-process time of 'mobiface"
+                        + " timeline' on the paper's sample."
             })
     static final class Pipeline implements Callable<Integer> {
         @Option(
@@ -213,13 +214,14 @@ final class BenchCommand implements Runnable {
             name = "render",
             mixinStandardHelpOptions = true,
             description = {
-                "Offscreen frames per second of the paper's sample animation for each device",
-                "profile (nokia-n95, generic-es2, desktop) and GL path (es1, es2), at the",
-                "profile's screen size and blend arithmetic; the time per frame split into",
-                "weights, blend, upload, draw and read-back (a second pass with glFinish()",
-                "between the stages); and the loop's time per frame as a ratio to a bare JOGL",
-                "draw of the neutral mesh's VBO measured in the same run. Run under xvfb-run -a",
-                "where there is no display."
+                "Measures offscreen frames per second for each device profile and GL path.",
+                "The paper's sample animation for each device profile (nokia-n95, generic-es2,"
+                        + " desktop) and GL path (es1, es2), at the profile's screen size and"
+                        + " blend arithmetic; the time per frame split into weights, blend,"
+                        + " upload, draw and read-back (a second pass with glFinish() between the"
+                        + " stages); and the loop's time per frame as a ratio to a bare JOGL draw"
+                        + " of the neutral mesh's VBO measured in the same run.",
+                "Run under xvfb-run -a where there is no display."
             })
     static final class Render implements Callable<Integer> {
         @Option(
@@ -411,10 +413,11 @@ final class BenchCommand implements Runnable {
             name = "blend",
             mixinStandardHelpOptions = true,
             description = {
-                "JMH BlendBenchmark: equation 3 per frame in float and in 16.16 fixed point, for",
-                "the default head's master and its 922-triangle level, with 1, 3 and all targets",
-                "active, against a baseline that only streams the same bytes (System.arraycopy",
-                "of the base and the deltas): the memory-bandwidth floor."
+                "Measures blending (equation 3) per frame in float and in 16.16 fixed point (JMH).",
+                "The default head's master and its 922-triangle level, with 1, 3 and all targets"
+                        + " active, against a baseline that only streams the same bytes"
+                        + " (System.arraycopy of the base and the deltas): the memory-bandwidth"
+                        + " floor."
             })
     static final class Blend implements Callable<Integer> {
         @Option(

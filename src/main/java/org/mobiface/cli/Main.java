@@ -1,6 +1,9 @@
 package org.mobiface.cli;
 
 import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 import org.mobiface.core.InvalidInputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -66,16 +69,86 @@ public final class Main implements Runnable {
 
     private static int badUsage(CommandLine.ParameterException e, String[] args) {
         PrintWriter err = e.getCommandLine().getErr();
-        CommandLine cl = e.getCommandLine();
-        String command = cl.getParent() == null ? "mobiface" : "mobiface " + cl.getCommandName();
+        // The command as typed, nested ones whole ("mobiface model info").
+        String command = e.getCommandLine().getCommandSpec().qualifiedName();
         err.println(
                 "mobiface: command line: "
                         + oneLine(e.getMessage())
+                        + suggestion(e)
                         + " (see '"
                         + command
                         + " --help')");
         err.flush();
         return EXIT_BAD_INPUT;
+    }
+
+    /**
+     * The nearest options or commands to a misspelt one, as "; did you mean X?"; empty when none is
+     * near. picocli's own ranking comes first; it matches shared letter pairs, so it misses a
+     * dropped letter in a short name ({@code --txt}), which the edit distance then catches.
+     */
+    static String suggestion(CommandLine.ParameterException e) {
+        if (!(e instanceof CommandLine.UnmatchedArgumentException u)
+                || u.getUnmatched().isEmpty()) {
+            return "";
+        }
+        List<String> s = u.getSuggestions();
+        if (s.isEmpty()) {
+            s = nearest(u.getUnmatched().get(0), e.getCommandLine().getCommandSpec());
+        }
+        if (s.isEmpty()) {
+            return "";
+        }
+        return "; did you mean " + String.join(" or ", s.subList(0, Math.min(3, s.size()))) + "?";
+    }
+
+    /** Option and command names within two edits (and a third of the word) of {@code typed}. */
+    private static List<String> nearest(String typed, CommandLine.Model.CommandSpec spec) {
+        List<String> names = new ArrayList<>();
+        if (typed.startsWith("-")) {
+            for (CommandLine.Model.OptionSpec o : spec.options()) {
+                names.addAll(Arrays.asList(o.names()));
+            }
+        } else {
+            names.addAll(spec.subcommands().keySet());
+        }
+        int limit = Math.min(2, Math.max(1, typed.replace("-", "").length() / 3));
+        List<String> near = new ArrayList<>();
+        for (int d = 1; d <= limit && near.isEmpty(); d++) {
+            for (String n : names) {
+                if (editDistance(typed, n) == d) {
+                    near.add(n);
+                }
+            }
+        }
+        return near;
+    }
+
+    /**
+     * Edit distance counting insertions, deletions, substitutions and swaps of two neighbours
+     * (optimal string alignment): {@code --fsp} is one edit from {@code --fps}.
+     */
+    static int editDistance(String a, String b) {
+        int[][] d = new int[a.length() + 1][b.length() + 1];
+        for (int i = 0; i <= a.length(); i++) {
+            d[i][0] = i;
+        }
+        for (int j = 0; j <= b.length(); j++) {
+            d[0][j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            for (int j = 1; j <= b.length(); j++) {
+                int cost = a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1;
+                d[i][j] = Math.min(d[i - 1][j - 1] + cost, Math.min(d[i - 1][j], d[i][j - 1]) + 1);
+                if (i > 1
+                        && j > 1
+                        && a.charAt(i - 1) == b.charAt(j - 2)
+                        && a.charAt(i - 2) == b.charAt(j - 1)) {
+                    d[i][j] = Math.min(d[i][j], d[i - 2][j - 2] + 1);
+                }
+            }
+        }
+        return d[a.length()][b.length()];
     }
 
     private static int failed(Exception e, CommandLine cl, CommandLine.ParseResult parseResult) {
