@@ -21,6 +21,9 @@
     <junit.version>5.14.5</junit.version>
     <archunit.version>1.4.1</archunit.version>
     <jmh.version>1.37</jmh.version>
+    <jazzer.version>0.30.0</jazzer.version>
+    <!-- The test fork's time limit; -Dmobiface.forkTimeout=0 lifts it for a long fuzzing run. -->
+    <mobiface.forkTimeout>2400</mobiface.forkTimeout>
     <!-- Natives of the platform the build runs on; the launcher and CI are linux-amd64. -->
     <jogl.natives>natives-linux-amd64</jogl.natives>
   </properties>
@@ -103,6 +106,19 @@
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- Coverage-guided fuzzing of every reader (@FuzzTest; docs/fuzzing.md). -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>${jazzer.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- Runs one fuzz test in a child JVM of its own (Jazzer fuzzes one test per JVM). -->
+    <dependency>
+      <groupId>org.junit.platform</groupId>
+      <artifactId>junit-platform-launcher</artifactId>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <groupId>com.tngtech.archunit</groupId>
       <artifactId>archunit-junit5</artifactId>
@@ -124,7 +140,8 @@
       </resource>
     </resources>
     <plugins>
-      <!-- One formatter, applied by the build (AOSP style: 4 spaces). -->
+      <!-- One formatter, checked by the build (AOSP style: 4 spaces): a build never rewrites
+           tracked files. Developers format with `mvn spotless:apply` before committing. -->
       <plugin>
         <groupId>com.diffplug.spotless</groupId>
         <artifactId>spotless-maven-plugin</artifactId>
@@ -143,7 +160,7 @@
             <id>format</id>
             <phase>process-sources</phase>
             <goals>
-              <goal>apply</goal>
+              <goal>check</goal>
             </goals>
           </execution>
         </executions>
@@ -180,7 +197,28 @@
         <configuration>
           <argLine>-Xmx2g -Djava.awt.headless=true</argLine>
           <trimStackTrace>false</trimStackTrace>
+          <!-- A hang fails the build instead of blocking it (the suite takes minutes, not this). -->
+          <forkedProcessTimeoutInSeconds>${mobiface.forkTimeout}</forkedProcessTimeoutInSeconds>
+          <!-- Fuzz tests run in their own execution below, under a small heap. -->
+          <excludedGroups>jazzer</excludedGroups>
         </configuration>
+        <executions>
+          <!-- The fuzz tests' regression corpus (committed seeds and every crash found), each
+               input under a 256 MB heap: a reader that runs out of memory on a small input fails
+               here. The short fuzzing runs are FuzzBudgetTest's, in child JVMs. -->
+          <execution>
+            <id>fuzz-regression</id>
+            <goals>
+              <goal>test</goal>
+            </goals>
+            <configuration>
+              <argLine>-Xmx256m -Djava.awt.headless=true -XX:-OmitStackTraceInFastThrow</argLine>
+              <groups>jazzer</groups>
+              <excludedGroups combine.self="override"/>
+              <forkedProcessTimeoutInSeconds>600</forkedProcessTimeoutInSeconds>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <!-- The core's classes, alone: checked against the Android API and packaged as their own jar. -->
       <plugin>
@@ -307,4 +345,46 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- npm packages from the lock file (three.js for the web player; gltf-validator and
+         playwright-core for the tests), installed once: the profile is active while
+         tools/web/node_modules is missing. Needs node and npm (.ci/packages.txt). -->
+    <profile>
+      <id>npm-install</id>
+      <activation>
+        <file>
+          <missing>${basedir}/tools/web/node_modules/.package-lock.json</missing>
+        </file>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.5.0</version>
+            <executions>
+              <execution>
+                <id>npm-ci</id>
+                <phase>generate-resources</phase>
+                <goals>
+                  <goal>exec</goal>
+                </goals>
+                <configuration>
+                  <executable>npm</executable>
+                  <workingDirectory>${basedir}/tools/web</workingDirectory>
+                  <arguments>
+                    <argument>ci</argument>
+                    <argument>--no-audit</argument>
+                    <argument>--no-fund</argument>
+                    <argument>--ignore-scripts</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

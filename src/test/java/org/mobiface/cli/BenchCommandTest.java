@@ -3,14 +3,20 @@ package org.mobiface.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
+import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.parallel.Isolated;
 
-/** {@code mobiface bench render} runs and prints its table (figures are not asserted). */
+/**
+ * {@code mobiface bench render} and {@code bench lod} run and print their tables (figures are not
+ * asserted).
+ */
 @Isolated
 class BenchCommandTest {
     @Test
@@ -43,6 +49,53 @@ class BenchCommandTest {
                             .orElseThrow(
                                     () -> new AssertionError("no " + gl + " row:\n" + p.out()));
             assertEquals(columns, row.split("\\|", -1).length, row);
+        }
+    }
+
+    /**
+     * {@code bench lod} end to end at two levels, one child per level: the CSV has a row per level
+     * with its real triangle count and positive figures, the chart is a PNG, stdout the table, and
+     * the child processes' work folder is gone afterwards.
+     */
+    @Test
+    void benchLodWritesItsCsvChartAndTable(@TempDir Path work) throws Exception {
+        long tempsBefore = benchTemps();
+        CliProcess p =
+                CliProcess.run(
+                        work,
+                        "bench",
+                        "lod",
+                        "-t",
+                        "137,304",
+                        "--runs",
+                        "1",
+                        "--csv",
+                        "f.csv",
+                        "--chart",
+                        "f.png",
+                        "--script",
+                        Path.of("examples", "paper.xml").toAbsolutePath().toString());
+        assertEquals(0, p.exitCode, p.stderr);
+        List<String> csv = Files.readAllLines(work.resolve("f.csv"));
+        assertEquals("triangles,target,vertices,memoryBytes,startupMillis,fps", csv.get(0));
+        assertEquals(3, csv.size(), csv.toString());
+        for (int i = 1; i < csv.size(); i++) {
+            String[] f = csv.get(i).split(",");
+            assertEquals(i == 1 ? "137" : "304", f[1], csv.get(i));
+            int triangles = Integer.parseInt(f[0]);
+            assertTrue(triangles > 0 && triangles <= Integer.parseInt(f[1]), csv.get(i));
+            assertTrue(Double.parseDouble(f[4]) > 0 && Double.parseDouble(f[5]) > 0, csv.get(i));
+        }
+        BufferedImage chart = ImageIO.read(work.resolve("f.png").toFile());
+        assertEquals(800, chart.getWidth());
+        assertTrue(p.out().contains("| 137 |") && p.out().contains("| 304 |"), p.out());
+        assertEquals(tempsBefore, benchTemps(), "the children's work folder is removed");
+    }
+
+    private static long benchTemps() throws java.io.IOException {
+        try (var s = Files.list(Path.of(System.getProperty("java.io.tmpdir")))) {
+            return s.filter(f -> f.getFileName().toString().startsWith("mobiface-bench-lod"))
+                    .count();
         }
     }
 

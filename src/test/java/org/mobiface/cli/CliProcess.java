@@ -16,10 +16,10 @@ import java.util.concurrent.TimeUnit;
  * Runs {@code mobiface} as a user does: a fresh JVM on the test classpath, real exit code, real
  * stdout and stderr, in a working folder, with a time limit so that a hang fails the test.
  */
-final class CliProcess {
-    final int exitCode;
-    final byte[] stdout;
-    final String stderr;
+public final class CliProcess {
+    public final int exitCode;
+    public final byte[] stdout;
+    public final String stderr;
 
     private CliProcess(int exitCode, byte[] stdout, String stderr) {
         this.exitCode = exitCode;
@@ -27,12 +27,12 @@ final class CliProcess {
         this.stderr = stderr;
     }
 
-    String out() {
+    public String out() {
         return new String(stdout, StandardCharsets.UTF_8);
     }
 
     /** The non-empty lines of stderr. */
-    List<String> errLines() {
+    public List<String> errLines() {
         List<String> lines = new ArrayList<>();
         for (String l : stderr.split("\n")) {
             if (!l.trim().isEmpty()) {
@@ -104,6 +104,22 @@ final class CliProcess {
         return launch(List.of(), main, jvmOptions, Path.of("."), stdin, env, args);
     }
 
+    /**
+     * Any main class of the test classpath in a JVM of its own (e.g. one fuzz test, which Jazzer
+     * wants alone in its JVM), in {@code workDir}, with environment changes as for {@link
+     * #run(Path, byte[], Map, String...)} and a time limit after which it counts as hung.
+     */
+    public static CliProcess java(
+            Class<?> main,
+            List<String> jvmOptions,
+            Path workDir,
+            Map<String, String> env,
+            long timeoutSeconds,
+            String... args)
+            throws IOException, InterruptedException {
+        return launch(List.of(), main, jvmOptions, workDir, null, env, timeoutSeconds, args);
+    }
+
     private static CliProcess launch(
             List<String> prefix,
             Class<?> main,
@@ -113,9 +129,24 @@ final class CliProcess {
             Map<String, String> env,
             String... args)
             throws IOException, InterruptedException {
+        return launch(prefix, main, jvmOptions, workDir, stdin, env, 120, args);
+    }
+
+    private static CliProcess launch(
+            List<String> prefix,
+            Class<?> main,
+            List<String> jvmOptions,
+            Path workDir,
+            byte[] stdin,
+            Map<String, String> env,
+            long timeoutSeconds,
+            String... args)
+            throws IOException, InterruptedException {
         List<String> cmd = new ArrayList<>(prefix);
         cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
-        cmd.add("-Xmx1g");
+        if (jvmOptions.stream().noneMatch(o -> o.startsWith("-Xmx"))) {
+            cmd.add("-Xmx1g");
+        }
         cmd.addAll(jvmOptions);
         cmd.add("-cp");
         cmd.add(System.getProperty("java.class.path"));
@@ -146,7 +177,7 @@ final class CliProcess {
                     in.write(stdin);
                 }
             }
-            if (!p.waitFor(120, TimeUnit.SECONDS)) {
+            if (!p.waitFor(timeoutSeconds, TimeUnit.SECONDS)) {
                 p.destroyForcibly();
                 throw new AssertionError(
                         main.getSimpleName() + " " + String.join(" ", args) + " hung");

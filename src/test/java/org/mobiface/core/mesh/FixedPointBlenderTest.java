@@ -30,6 +30,23 @@ class FixedPointBlenderTest {
     }
 
     @Test
+    void agreesWithFloatForNegativeWeights() {
+        Random rnd = new Random(21);
+        for (int trial = 0; trial < 200; trial++) {
+            float[] w = FloatBlenderTest.signedWeights(rnd, UNIT.targets().size());
+            assertAgrees(UNIT, new FixedPointBlender(UNIT), w, 1e-4);
+        }
+        FixedPointBlender metres = new FixedPointBlender(METRES);
+        float[] minusOnes = new float[METRES.targets().size()];
+        Arrays.fill(minusOnes, -1f);
+        assertAgrees(METRES, metres, minusOnes, 1e-4);
+        for (int trial = 0; trial < 50; trial++) {
+            assertAgrees(
+                    METRES, metres, FloatBlenderTest.signedWeights(rnd, minusOnes.length), 1e-4);
+        }
+    }
+
+    @Test
     void agreesWithFloatWithAllWeightsAtOne() {
         float[] w = new float[UNIT.targets().size()];
         Arrays.fill(w, 1f);
@@ -62,9 +79,16 @@ class FixedPointBlenderTest {
         float[] p = new float[len];
         Random rnd = new Random(13);
         for (int trial = 0; trial < 40; trial++) {
-            float[] w = FloatBlenderTest.randomWeights(rnd, METRES.targets().size());
+            // Half the trials with negative weights too: the bound is in |w|.
+            float[] w =
+                    trial % 2 == 0
+                            ? FloatBlenderTest.randomWeights(rnd, METRES.targets().size())
+                            : FloatBlenderTest.signedWeights(rnd, METRES.targets().size());
             if (trial == 0) {
                 Arrays.fill(w, 1f);
+            }
+            if (trial == 1) {
+                Arrays.fill(w, -1f);
             }
             fixed.blend(w, fp, null);
             flt.blend(w, p, null);
@@ -75,7 +99,8 @@ class FixedPointBlenderTest {
                 for (int j = 0; j < mt.size(); j++) {
                     for (int c = 0; c < 3; c++) {
                         double d = Math.abs(mt.positionDeltasView()[3 * j + c]);
-                        bound[3 * mt.verticesView()[j] + c] += fine * (1 + w[t]) / 2 + d / 2;
+                        bound[3 * mt.verticesView()[j] + c] +=
+                                fine * (1 + Math.abs(w[t])) / 2 + d / 2;
                     }
                 }
             }

@@ -12,6 +12,16 @@ class FloatBlenderTest {
 
     @Test
     void matchesEquation3ComputedDenselyOverAbsoluteTargets() {
+        matchesTheReference(new Random(7), false);
+    }
+
+    /** Weights in [-1, 1]: a negative weight pushes the face the other way (the identity holds). */
+    @Test
+    void negativeWeightsMatchEquation3Too() {
+        matchesTheReference(new Random(17), true);
+    }
+
+    private static void matchesTheReference(Random rnd, boolean signed) {
         float[][] posTargets = TestMorphMeshes.absoluteTargets(MESH, true);
         float[][] nrmTargets = TestMorphMeshes.absoluteTargets(MESH, false);
         float[] m0 = MESH.base().positionsView();
@@ -20,9 +30,11 @@ class FloatBlenderTest {
         float[] pos = new float[m0.length];
         float[] nrm = new float[n0.length];
         double tol = 1e-5 * MESH.base().boundsDiagonal();
-        Random rnd = new Random(7);
         for (int trial = 0; trial < 50; trial++) {
-            float[] w = randomWeights(rnd, MESH.targets().size());
+            float[] w =
+                    signed
+                            ? signedWeights(rnd, MESH.targets().size())
+                            : randomWeights(rnd, MESH.targets().size());
             blender.blend(w, pos, nrm);
             for (int i = 0; i < m0.length; i++) {
                 // R = M0 + Σ w_i (M_i − M0), naive and dense, in double.
@@ -119,6 +131,16 @@ class FloatBlenderTest {
                             }
                         });
         assertTrue(bytes < 1024, "allocated " + bytes + " bytes in 5000 blends");
+    }
+
+    /** Weights in [-1, 1], a quarter of them 0, at least one negative. */
+    static float[] signedWeights(Random rnd, int n) {
+        float[] w = new float[n];
+        for (int i = 0; i < n; i++) {
+            w[i] = rnd.nextInt(4) == 0 ? 0f : rnd.nextFloat() * 2 - 1;
+        }
+        w[rnd.nextInt(n)] = -rnd.nextFloat();
+        return w;
     }
 
     static float[] randomWeights(Random rnd, int n) {

@@ -11,8 +11,10 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.MorphAwareSimplifier.Options;
 import org.mobiface.core.mesh.MorphAwareSimplifier.Result;
@@ -158,6 +160,8 @@ class MorphAwareSimplifierTest {
     }
 
     @Test
+    // Its own limit: a hang fails this test within a minute instead of waiting for the fork's.
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void aPoseThatSqueezesAPatchToOnePointDoesNotHang() {
         int w = 20;
         float[] pos = new float[(w + 1) * (w + 1) * 3];

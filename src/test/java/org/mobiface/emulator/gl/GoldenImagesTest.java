@@ -3,6 +3,7 @@ package org.mobiface.emulator.gl;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -52,8 +53,9 @@ import org.mobiface.core.model.DefaultHead;
  *
  * <p>Regenerate after an intended change of the head or the renderers with {@code xvfb-run -a mvn
  * -B -q test -Dtest=GoldenImagesTest -Dmobiface.updateGoldens=true} (the property is off by
- * default; with it the test rewrites the PNGs under src/test/resources and then checks against
- * them), look at the new PNGs and commit them.
+ * default; with it the test rewrites the PNGs under src/test/resources and then fails, saying so,
+ * because it compared nothing), look at the new PNGs, commit them and run the test again without
+ * the property.
  */
 @Isolated
 class GoldenImagesTest {
@@ -173,8 +175,15 @@ class GoldenImagesTest {
         ImageMeasures.save(frame, "golden-" + pose + "-" + api.id());
         if (UPDATE) {
             Files.createDirectories(SOURCE_DIR);
-            ImageIO.write(frame, "png", SOURCE_DIR.resolve(fileName(pose, api)).toFile());
-            return; // the classpath copy is stale until the next build; nothing to compare
+            Path written = SOURCE_DIR.resolve(fileName(pose, api));
+            ImageIO.write(frame, "png", written.toFile());
+            // Nothing was compared (the classpath copy is stale until the next build), so the run
+            // must not pass: a green run with the property set would prove nothing.
+            fail(
+                    "rewrote the golden "
+                            + written
+                            + " (-Dmobiface.updateGoldens=true compares nothing); look at it,"
+                            + " commit it and run again without the property");
         }
         BufferedImage golden = golden(pose, api);
         List<String> bad = mismatches(frame, golden);
@@ -204,7 +213,7 @@ class GoldenImagesTest {
     @Test
     void theToleranceIsLooseForRenderingAndTightForPoses() throws IOException {
         if (UPDATE) {
-            return;
+            fail("not checked: -Dmobiface.updateGoldens=true is rewriting the goldens");
         }
         for (GlApi api : APIS) {
             GlApi otherApi = api == GlApi.ES1 ? GlApi.ES2 : GlApi.ES1;
