@@ -125,7 +125,17 @@ public final class VisemeSets {
             throw InvalidInputException.of(nameOrPath, "cannot read: " + e.getMessage())
                     .withCause(e);
         }
-        return VisemeTableReader.read(nameOrPath, VisemeTableReader.decode(nameOrPath, bytes));
+        return read(nameOrPath, bytes);
+    }
+
+    /**
+     * Reads a table from a file's bytes: UTF-8 (a leading byte-order mark is dropped), at most 256
+     * KiB.
+     *
+     * @throws InvalidInputException naming the source and the place of the first mistake
+     */
+    public static VisemeSet read(String sourceName, byte[] bytes) {
+        return VisemeTableReader.read(sourceName, VisemeTableReader.decode(sourceName, bytes));
     }
 
     /** Reads at most {@link VisemeTableReader#MAX_BYTES}; one byte more means "too large". */

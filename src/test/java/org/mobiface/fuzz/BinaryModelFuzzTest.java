@@ -1,0 +1,13 @@
+package org.mobiface.fuzz;
+
+import java.io.ByteArrayInputStream;
+import org.mobiface.core.model.BinaryModelFormat;
+
+/** The compact binary model format ({@code .mfm}, docs/binary-format.md) on any bytes. */
+class BinaryModelFuzzTest {
+    @ReaderFuzzTest
+    void mfm(byte[] input) throws Exception {
+        ReaderContract.holds(
+                () -> BinaryModelFormat.read("fuzz.mfm", new ByteArrayInputStream(input)));
+    }
+}

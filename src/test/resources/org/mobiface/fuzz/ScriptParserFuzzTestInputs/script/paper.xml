@@ -1,0 +1,6 @@
+<speech>
+  Your message has been sent.
+  <joy>
+    Thank you for using our service.
+  </joy>
+</speech>
