@@ -3,8 +3,8 @@ package org.mobiface.fuzz;
 import java.io.ByteArrayInputStream;
 import java.util.Arrays;
 import java.util.List;
-import org.mobiface.core.model.RoleMapping;
-import org.mobiface.core.model.TargetRoles;
+import org.mobiface.core.rig.RoleMapping;
+import org.mobiface.core.rig.TargetRoles;
 
 /**
  * Role mappings ({@code *.roles}) on any bytes, and the mapping applied to a model's target names

@@ -11,6 +11,10 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CharsetDecoder;
+import java.nio.charset.CodingErrorAction;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -151,14 +155,19 @@ public final class GltfReader {
                 pos += 8 + (int) len;
             }
         }
+        // glTF's JSON is UTF-8 (the specification requires it; a GLB's JSON chunk too). Decoding
+        // it here, strictly, keeps Jackson from guessing UTF-16/32 from the first bytes, whose
+        // failures are CharConversionExceptions (I/O errors), not JSON errors with a place.
+        String json = utf8(jsonBytes, jsonStart, jsonLength, source, glb);
         JsonNode root;
         try {
-            root = MAPPER.readTree(jsonBytes, jsonStart, jsonLength);
+            root = MAPPER.readTree(json);
         } catch (JacksonException e) {
             JsonLocation loc = e.getLocation();
             String reason = "bad JSON: " + firstLine(e.getOriginalMessage());
             if (glb) {
-                long off = loc == null ? -1 : loc.getByteOffset();
+                // A character offset in the chunk: the byte offset for ASCII JSON, as glTF's is.
+                long off = loc == null ? -1 : loc.getCharOffset();
                 throw InvalidInputException.inField(
                                 source, "byte " + (off < 0 ? jsonStart : jsonStart + off), reason)
                         .withCause(e);
@@ -184,6 +193,26 @@ public final class GltfReader {
 
     private static int le(byte[] b, int at) {
         return ByteBuffer.wrap(b, at, 4).order(ByteOrder.LITTLE_ENDIAN).getInt();
+    }
+
+    /** Strict UTF-8 (a leading byte-order mark dropped), or one line naming the first bad byte. */
+    private static String utf8(byte[] data, int start, int length, String source, boolean glb) {
+        CharsetDecoder decoder =
+                StandardCharsets.UTF_8
+                        .newDecoder()
+                        .onMalformedInput(CodingErrorAction.REPORT)
+                        .onUnmappableCharacter(CodingErrorAction.REPORT);
+        ByteBuffer in = ByteBuffer.wrap(data, start, length);
+        try {
+            String text = decoder.decode(in).toString();
+            return text.startsWith("\uFEFF") ? text.substring(1) : text;
+        } catch (CharacterCodingException e) {
+            throw InvalidInputException.inField(
+                            source,
+                            "byte " + (glb ? in.position() : in.position() - start),
+                            "the JSON is not UTF-8 text")
+                    .withCause(e);
+        }
     }
 
     static String firstLine(String s) {
