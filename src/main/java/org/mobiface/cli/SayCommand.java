@@ -177,6 +177,14 @@ final class SayCommand implements Callable<Integer> {
                             head,
                             this::printGlInfo,
                             this::warn);
+            // Progress for whoever watches the window come up (a script taking a screenshot).
+            session.whenFirstFrameShown(
+                    () -> {
+                        if (!quiet) {
+                            err.println("mobiface: say: first frame shown");
+                            err.flush();
+                        }
+                    });
             try {
                 summary = session.run();
             } catch (GlUnavailableException e) {

@@ -94,6 +94,7 @@ public final class EmulatorSession {
     private long hudFrames;
     private double fps;
     private GlInfo info;
+    private Runnable firstFrameShown;
 
     /**
      * @param levels the model at each level of detail, finest first (at least one)
@@ -160,6 +161,9 @@ public final class EmulatorSession {
                     new BufferedImage(
                             d.screenWidth(), d.screenHeight(), BufferedImage.TYPE_INT_RGB);
         }
+        if (firstFrameShown != null) {
+            window.whenFirstFrameShown(firstFrameShown);
+        }
         window.open();
         Throwable[] failure = new Throwable[1];
         long[] loopNanos = new long[1];
@@ -203,6 +207,14 @@ public final class EmulatorSession {
                 seconds > 0 ? frames / seconds : 0,
                 glPath(),
                 info);
+    }
+
+    /**
+     * Runs {@code r} once, on the AWT thread, when the window has shown its first frame. Call
+     * before {@link #run()}.
+     */
+    public void whenFirstFrameShown(Runnable r) {
+        firstFrameShown = r;
     }
 
     /** Ends the session after the current frame. Any thread. */

@@ -44,6 +44,8 @@ public final class EmulatorWindow {
         return !x11 || (display != null && !display.isEmpty()) || wayland != null;
     }
 
+    private volatile Runnable firstFrameShown;
+
     public EmulatorWindow(String title, Skin skin, int screenW, int screenH, IntConsumer keys) {
         this.skin = skin;
         this.screenW = screenW;
@@ -96,6 +98,14 @@ public final class EmulatorWindow {
         frame.dispose();
     }
 
+    /**
+     * Runs {@code r} once, on the AWT thread, right after the first device frame has been painted
+     * into the window (not the black screen before it). Set before {@link #open()}.
+     */
+    public void whenFirstFrameShown(Runnable r) {
+        firstFrameShown = r;
+    }
+
     private final class ScreenCanvas extends Canvas {
         private static final long serialVersionUID = 1L;
         private transient BufferedImage back;
@@ -145,6 +155,12 @@ public final class EmulatorWindow {
             }
             b.dispose();
             g.drawImage(back, 0, 0, null);
+            Runnable once = firstFrameShown;
+            if (img != null && once != null) {
+                firstFrameShown = null;
+                getToolkit().sync(); // on the screen, not only queued for it
+                once.run();
+            }
         }
     }
 }

@@ -129,7 +129,8 @@ public final class CliProcess {
             Map<String, String> env,
             String... args)
             throws IOException, InterruptedException {
-        return launch(prefix, main, jvmOptions, workDir, stdin, env, 120, args);
+        // Generous: a loaded 2-core machine takes minutes where an idle one takes seconds.
+        return launch(prefix, main, jvmOptions, workDir, stdin, env, 300, args);
     }
 
     private static CliProcess launch(
@@ -152,43 +153,114 @@ public final class CliProcess {
         cmd.add(System.getProperty("java.class.path"));
         cmd.add(main.getName());
         cmd.addAll(Arrays.asList(args));
+        return start(cmd, workDir, stdin, env, main.getSimpleName() + " " + String.join(" ", args))
+                .await(timeoutSeconds);
+    }
+
+    /**
+     * Starts a main class in a JVM that may open windows, as {@link #runWindowed} does, and returns
+     * at once: the test waits for a line on stderr, then stops it as a supervisor would.
+     */
+    static Running startWindowed(Class<?> main, List<String> jvmOptions, String... args)
+            throws IOException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        cmd.add("-Xmx1g");
+        cmd.addAll(jvmOptions);
+        cmd.add("-cp");
+        cmd.add(System.getProperty("java.class.path"));
+        cmd.add(main.getName());
+        cmd.addAll(Arrays.asList(args));
+        return start(cmd, Path.of("."), null, Map.of(), main.getSimpleName());
+    }
+
+    private static Running start(
+            List<String> cmd, Path workDir, byte[] stdin, Map<String, String> env, String name)
+            throws IOException {
         Path out = Files.createTempFile("mobiface-out", ".bin");
         Path err = Files.createTempFile("mobiface-err", ".txt");
+        ProcessBuilder pb =
+                new ProcessBuilder(cmd)
+                        .directory(workDir.toFile())
+                        .redirectOutput(out.toFile())
+                        .redirectError(err.toFile());
+        env.forEach(
+                (k, v) -> {
+                    if (v == null) {
+                        pb.environment().remove(k);
+                    } else {
+                        pb.environment().put(k, v);
+                    }
+                });
+        if (stdin == null) {
+            pb.redirectInput(new File("/dev/null"));
+        }
+        Process p;
         try {
-            ProcessBuilder pb =
-                    new ProcessBuilder(cmd)
-                            .directory(workDir.toFile())
-                            .redirectOutput(out.toFile())
-                            .redirectError(err.toFile());
-            env.forEach(
-                    (k, v) -> {
-                        if (v == null) {
-                            pb.environment().remove(k);
-                        } else {
-                            pb.environment().put(k, v);
-                        }
-                    });
-            if (stdin == null) {
-                pb.redirectInput(new File("/dev/null"));
-            }
-            Process p = pb.start();
+            p = pb.start();
             if (stdin != null) {
                 try (var in = p.getOutputStream()) {
                     in.write(stdin);
                 }
             }
-            if (!p.waitFor(timeoutSeconds, TimeUnit.SECONDS)) {
-                p.destroyForcibly();
-                throw new AssertionError(
-                        main.getSimpleName() + " " + String.join(" ", args) + " hung");
-            }
-            return new CliProcess(
-                    p.exitValue(),
-                    Files.readAllBytes(out),
-                    Files.readString(err, StandardCharsets.UTF_8));
-        } finally {
+        } catch (IOException e) {
             Files.deleteIfExists(out);
             Files.deleteIfExists(err);
+            throw e;
+        }
+        return new Running(p, out, err, name);
+    }
+
+    /** A child JVM still running; its output files go when it is awaited or terminated. */
+    static final class Running {
+        private final Process process;
+        private final Path out;
+        private final Path err;
+        private final String name;
+
+        private Running(Process process, Path out, Path err, String name) {
+            this.process = process;
+            this.out = out;
+            this.err = err;
+            this.name = name;
+        }
+
+        /** Waits until stderr contains {@code text}; false if the time runs out or it exits. */
+        boolean awaitStderr(String text, long seconds) throws IOException, InterruptedException {
+            long end = System.nanoTime() + seconds * 1_000_000_000L;
+            while (System.nanoTime() < end) {
+                if (Files.readString(err, StandardCharsets.UTF_8).contains(text)) {
+                    return true;
+                }
+                if (!process.isAlive()) {
+                    return Files.readString(err, StandardCharsets.UTF_8).contains(text);
+                }
+                Thread.sleep(50);
+            }
+            return false;
+        }
+
+        /** Sends SIGTERM (what {@link Process#destroy()} sends on Unix) and waits for the exit. */
+        CliProcess terminate(long seconds) throws IOException, InterruptedException {
+            process.destroy();
+            return await(seconds);
+        }
+
+        /** Waits for the exit; a child still running after {@code seconds} counts as hung. */
+        CliProcess await(long seconds) throws IOException, InterruptedException {
+            try {
+                if (!process.waitFor(seconds, TimeUnit.SECONDS)) {
+                    process.destroyForcibly();
+                    throw new AssertionError(name + " hung");
+                }
+                return new CliProcess(
+                        process.exitValue(),
+                        Files.readAllBytes(out),
+                        Files.readString(err, StandardCharsets.UTF_8));
+            } finally {
+                Files.deleteIfExists(out);
+                Files.deleteIfExists(err);
+            }
         }
     }
 }

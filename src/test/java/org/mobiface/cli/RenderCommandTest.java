@@ -68,6 +68,11 @@ class RenderCommandTest {
                         "--gl-info");
         assertEquals(0, r.exitCode, r.stderr);
         assertTrue(r.stderr.contains("GLES1 (native ES)"), "renders on native GLES1: " + r.stderr);
+        // Every GL resource closed at exit: nothing on stderr but the program's own lines (JOGL
+        // reports EGL displays left open at its shutdown).
+        for (String line : r.errLines()) {
+            assertTrue(line.startsWith("mobiface: "), "not the program's own line: " + line);
+        }
         mp4 = dir.resolve("paper.mp4");
         wav = dir.resolve("paper.wav");
         frames = dir.resolve("frames");

@@ -68,12 +68,12 @@ class SayCommandTest {
     @Test
     void speaksInAWindowAndExitsWhenDone(@TempDir Path dir) throws Exception {
         Path shot = dir.resolve("window.png");
+        // The real command and the real default head; the screenshot is taken once the window
+        // says its first frame is shown, however long that takes on a loaded machine.
         CliProcess p =
                 CliProcess.runWindowed(
-                        ProceduralSay.class,
-                        List.of(
-                                "-Dmobiface.screenshot=" + shot,
-                                "-Dmobiface.screenshot.delay=2500"),
+                        ScreenshotSay.class,
+                        List.of("-Dmobiface.screenshot=" + shot),
                         List.of(),
                         null,
                         "--text",
@@ -81,6 +81,8 @@ class SayCommandTest {
                         "--exit-when-done",
                         "--gl-info");
         assertEquals(0, p.exitCode, p.stderr);
+        assertTrue(p.stderr.contains(ScreenshotSay.SHOWN), p.stderr);
+        assertTrue(java.nio.file.Files.isRegularFile(shot), "screenshot taken: " + p.out());
         Matcher m = summary(p);
         assertEquals("1", m.group(1));
         assertEquals("0", m.group(2));
@@ -118,10 +120,11 @@ class SayCommandTest {
                         .getBytes(StandardCharsets.UTF_8);
         CliProcess p =
                 CliProcess.runWindowed(
-                        ProceduralSay.class,
+                        Main.class,
                         List.of(),
                         List.of(),
                         stdin,
+                        "say",
                         "--interactive",
                         "--device",
                         "generic-es2");
@@ -135,5 +138,30 @@ class SayCommandTest {
         long errors =
                 p.errLines().stream().filter(l -> l.startsWith("mobiface: stdin line 2")).count();
         assertEquals(1, errors, p.stderr);
+    }
+
+    /**
+     * Stopped by SIGTERM while speaking (as a supervisor or a window manager stops it), {@code say}
+     * with the real default head leaves no GL resource to JOGL's shutdown: nothing but its own
+     * lines reaches stderr (JOGL would print "EGLDisplayUtil: Open EGL Display Connections" for an
+     * EGL display left open).
+     */
+    @Test
+    void sigtermClosesEveryGlResourceAndPrintsOnlyItsOwnLines() throws Exception {
+        CliProcess.Running say =
+                CliProcess.startWindowed(
+                        Main.class,
+                        List.of(),
+                        "say",
+                        "--text",
+                        "This sentence is long enough to be stopped while the head is speaking it.",
+                        "--gl-info");
+        assertTrue(say.awaitStderr("GL renderer: ", 180), "the window's GL came up");
+        CliProcess p = say.terminate(120);
+        assertEquals(143, p.exitCode, p.stderr); // 128 + SIGTERM
+        for (String line : p.errLines()) {
+            assertTrue(line.startsWith("mobiface: "), "not the program's own line: " + line);
+        }
+        assertTrue(!p.stderr.contains("EGLDisplayUtil"), p.stderr);
     }
 }

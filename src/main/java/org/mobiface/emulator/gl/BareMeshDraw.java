@@ -95,6 +95,7 @@ public final class BareMeshDraw implements AutoCloseable {
 
     /** One frame: clear, draw the mesh, resolve, read back. */
     public void drawFrame() {
+        OpenDrawables.awaitExitIfExiting();
         if (closed) {
             throw new IllegalStateException("closed");
         }
@@ -109,7 +110,7 @@ public final class BareMeshDraw implements AutoCloseable {
     public void close() {
         if (!closed) {
             closed = true;
-            drawable.destroy();
+            OpenDrawables.destroy(drawable);
         }
     }
 

@@ -169,6 +169,7 @@ public final class OffscreenRenderer implements AutoCloseable {
                 drawable =
                         GLDrawableFactory.getFactory(profile)
                                 .createOffscreenAutoDrawable(null, caps, null, width, height);
+                OpenDrawables.add(drawable);
                 break;
             } catch (RuntimeException e) {
                 if (samples == 0) {
@@ -327,6 +328,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     }
 
     private void display() {
+        OpenDrawables.awaitExitIfExiting();
         if (closed) {
             throw new IllegalStateException("renderer closed");
         }
@@ -343,7 +345,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     public void close() {
         if (!closed) {
             closed = true;
-            drawable.destroy(); // runs dispose() with the context current
+            OpenDrawables.destroy(drawable); // runs dispose() with the context current
         }
     }
 
