@@ -17,9 +17,9 @@ import org.mobiface.bench.LodStartup;
 import org.mobiface.bench.PipelineMeasure;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.format.BinaryModelFormat;
+import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.BinaryModelFormat;
-import org.mobiface.core.model.HeadLevels;
 import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptParser;
@@ -104,10 +104,10 @@ final class BenchLodCommand implements Callable<Integer> {
             throw InvalidInputException.inField("command line", "--runs", "expected 1 to 20");
         }
         Path csvOut = csv != null ? csv : Paths.get("figure11.csv");
-        Path png = chart != null ? chart : FaceModels.home().resolve("docs/figure11.png");
+        Path png = chart != null ? chart : Main.home().resolve("docs/figure11.png");
         OutputPaths.checkFile(csvOut);
         OutputPaths.checkFile(png);
-        Path text = script != null ? script : FaceModels.home().resolve("examples/paper.xml");
+        Path text = script != null ? script : Main.home().resolve("examples/paper.xml");
         Script parsed = ScriptParser.parse(text.toString(), Files.readAllBytes(text));
         DeviceProfile n95 = DeviceProfile.find("nokia-n95");
         MorphMesh master = FaceModels.defaultHead();

@@ -1,7 +1,7 @@
 package org.mobiface.fuzz;
 
 import java.io.ByteArrayInputStream;
-import org.mobiface.core.model.BinaryModelFormat;
+import org.mobiface.core.format.BinaryModelFormat;
 
 /** The compact binary model format ({@code .mfm}, docs/binary-format.md) on any bytes. */
 class BinaryModelFuzzTest {

@@ -5,8 +5,8 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import org.mobiface.core.model.ModelFolder;
-import org.mobiface.core.model.ObjSetReader;
+import org.mobiface.core.format.ModelFolder;
+import org.mobiface.core.format.ObjSetReader;
 import org.mobiface.export.ImageTextures;
 
 /**
