@@ -9,6 +9,9 @@ import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.DrawList;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.LightRig;
 
 /**
  * What {@link Es1Renderer} and {@link Es2Renderer} do the same way, over the part of GL the two ES
