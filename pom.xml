@@ -44,6 +44,14 @@
       <artifactId>freetts</artifactId>
       <version>${freetts.version}</version>
     </dependency>
+    <!-- Other languages: libespeak-ng (GPL-3, an optional Debian system library) is loaded at run
+         time through JNA, so nothing of espeak-ng is linked or shipped; JNA needs no C glue and
+         finds the library by name. -->
+    <dependency>
+      <groupId>net.java.dev.jna</groupId>
+      <artifactId>jna</artifactId>
+      <version>5.17.0</version>
+    </dependency>
     <!-- Rendering: JOGL's OpenGL ES 1.x / 2.0 profiles. -->
     <dependency>
       <groupId>org.jogamp.gluegen</groupId>

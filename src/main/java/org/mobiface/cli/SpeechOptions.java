@@ -1,17 +1,23 @@
 package org.mobiface.cli;
 
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.BlendMode;
 import org.mobiface.core.anim.InterpolationMode;
 import org.mobiface.core.script.Script;
+import org.mobiface.core.speech.MultiVoiceSynthesizer;
+import org.mobiface.core.speech.PhoneAlphabet;
 import org.mobiface.core.speech.Synthesizer;
+import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
+import org.mobiface.core.speech.UtteranceBuilder;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
 import org.mobiface.speech.freetts.FreeTTSPhoneSet;
-import org.mobiface.speech.freetts.FreeTTSSynthesizer;
 import picocli.CommandLine.Option;
 
 /** The options every speaking command shares: text, voice, viseme set and animation. */
@@ -23,11 +29,19 @@ final class SpeechOptions {
     String text;
 
     @Option(
+            names = "--lang",
+            paramLabel = "CODE",
+            description =
+                    "Language of text without xml:lang: en (FreeTTS, the default) or an espeak-ng"
+                            + " language such as de, fr, es, pt-br, cmn, ja, ru, hi, ar.")
+    String lang;
+
+    @Option(
             names = "--voice",
             paramLabel = "VOICE",
-            defaultValue = FreeTTSSynthesizer.DEFAULT_VOICE,
             description =
-                    "FreeTTS voice: kevin16 (16 kHz) or kevin (8 kHz). Default ${DEFAULT-VALUE}.")
+                    "kevin16 (default, 16 kHz) or kevin (8 kHz) for English (FreeTTS), or"
+                            + " espeak:NAME for an espeak-ng voice (espeak-ng --voices).")
     String voice;
 
     @Option(
@@ -79,16 +93,63 @@ final class SpeechOptions {
         return set;
     }
 
-    /** Speaks one script with a voice allocated for it. */
+    /**
+     * Speaks one script with the voices allocated for it.
+     *
+     * @throws InvalidInputException when the script yields no speech at all, or a user's viseme
+     *     table has no row for a phone espeak-ng spoke
+     */
     Utterance speak(Script script) {
         try (Synthesizer synth = newSynthesizer()) {
             synth.allocate();
-            return synth.speak(script, null);
+            return spoken(script, synth.speak(script, null));
         }
     }
 
+    /** The voices of --lang, --voice and the script's xml:lang, on one clock. */
     Synthesizer newSynthesizer() {
-        return new FreeTTSSynthesizer(voice);
+        return new MultiVoiceSynthesizer(new VoiceChoice(lang, voice));
+    }
+
+    /**
+     * Refuses an utterance with no speech (never an empty timeline, a zero-frame video or a 44-byte
+     * WAV), and one whose IPA phones a user's table cannot show.
+     */
+    Utterance spoken(Script script, Utterance u) {
+        boolean speech = false;
+        List<String> ipa = new ArrayList<>();
+        for (TimedLabel p : u.phones()) {
+            if (!p.label().equals(UtteranceBuilder.PAUSE)) {
+                speech = true;
+                if (u.alphabetAt(p.start()) == PhoneAlphabet.IPA) {
+                    ipa.add(p.label());
+                }
+            }
+        }
+        if (!speech) {
+            throw InvalidInputException.of(
+                    script.sourceName(),
+                    "nothing to say: the script yields no speech (only punctuation, symbols or"
+                            + " breaks)");
+        }
+        if (visemes != null) {
+            VisemeSet set = visemeSet();
+            Set<String> missing = new LinkedHashSet<>();
+            for (String p : ipa) {
+                if (!set.maps(p, PhoneAlphabet.IPA)) {
+                    missing.add(p);
+                }
+            }
+            if (!missing.isEmpty()) {
+                throw InvalidInputException.inField(
+                        visemes,
+                        "--visemes",
+                        "the table has no ipa row for the phone(s) "
+                                + String.join(" ", missing)
+                                + " that espeak-ng spoke (docs/visemes.md)");
+            }
+        }
+        return u;
     }
 
     AnimationOptions animationOptions() {

@@ -27,8 +27,9 @@ import picocli.CommandLine.Option;
         name = "timeline",
         mixinStandardHelpOptions = true,
         description = {
-            "Speaks a script with FreeTTS and writes its timeline: words, phonemes, visemes,"
-                    + " expressions and per-frame morph-target weights on the audio clock.",
+            "Speaks a script (FreeTTS for English, espeak-ng for --lang and xml:lang) and writes"
+                    + " its timeline: words, phonemes, visemes, expressions and per-frame"
+                    + " morph-target weights on the audio clock.",
             "Same input and seed give byte-identical output."
         },
         footer = {
@@ -42,6 +43,7 @@ import picocli.CommandLine.Option;
             "Examples:",
             "  mobiface timeline examples/paper.xml -o paper.json --wav paper.wav",
             "  mobiface timeline --text \"Hello there.\" --format rhubarb",
+            "  mobiface timeline --lang de --text \"Guten Tag.\" -o de.json",
             ""
         })
 final class TimelineCommand implements Callable<Integer> {
@@ -105,12 +107,12 @@ final class TimelineCommand implements Callable<Integer> {
         switch (format) {
             case JSON ->
                     new TimelineWriter(performance, fps, new MouthOfModel(FaceModels.defaultHead()))
-                            .writeJson(buffer, speech.voice);
+                            .writeJson(buffer, null);
             case TSV -> new TimelineWriter(performance, fps, null).writeTsv(buffer);
             case RHUBARB ->
                     TimelineWriter.writeRhubarb(
                             buffer,
-                            PhonemeToViseme.cues(utterance.phones(), set),
+                            PhonemeToViseme.cues(utterance, set),
                             utterance.sampleRate(),
                             utterance.length(),
                             wav == null ? null : wav.toString());

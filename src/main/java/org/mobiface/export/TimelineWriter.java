@@ -16,6 +16,7 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
+import org.mobiface.core.speech.VoiceSpan;
 
 /**
  * Writes a {@link Performance} as the documented timeline formats: mobiface's JSON (DESIGN.md
@@ -54,7 +55,12 @@ public final class TimelineWriter {
         void measure(List<String> targetNames, float[] weights, double[] openWidth);
     }
 
-    /** The full timeline as JSON. */
+    /**
+     * The full timeline as JSON. Who spoke is recorded from the utterance's voice spans: {@code
+     * engine} and {@code voice} (joined with {@code +} when a script switched voices) and {@code
+     * voices[] {engine, voice, language, start, end}}; {@code voice} falls back to the argument for
+     * an utterance that records none.
+     */
     public void writeJson(OutputStream out, String voice) throws IOException {
         Utterance u = performance.utterance();
         int rate = u.sampleRate();
@@ -69,9 +75,7 @@ public final class TimelineWriter {
             g.writeStringField("interpolation", performance.options().interpolation().cliName());
             g.writeStringField("blend", performance.options().blend().cliName());
             g.writeNumberField("seed", performance.options().seed());
-            if (voice != null) {
-                g.writeStringField("voice", voice);
-            }
+            writeVoices(g, u, voice);
             g.writeNumberField("frameCount", performance.frameCount(fps));
 
             g.writeArrayFieldStart("words");
@@ -128,6 +132,37 @@ public final class TimelineWriter {
             writeFrames(g);
             g.writeEndObject();
         }
+    }
+
+    private static void writeVoices(JsonGenerator g, Utterance u, String fallback)
+            throws IOException {
+        if (u.voices().isEmpty()) {
+            if (fallback != null) {
+                g.writeStringField("voice", fallback);
+            }
+            return;
+        }
+        java.util.Set<String> engines = new java.util.LinkedHashSet<>();
+        java.util.Set<String> voices = new java.util.LinkedHashSet<>();
+        for (VoiceSpan v : u.voices()) {
+            engines.add(v.engine());
+            voices.add(v.voice());
+        }
+        g.writeStringField("engine", String.join("+", engines));
+        g.writeStringField("voice", String.join("+", voices));
+        g.writeArrayFieldStart("voices");
+        for (VoiceSpan v : u.voices()) {
+            g.writeStartObject();
+            g.writeStringField("engine", v.engine());
+            g.writeStringField("voice", v.voice());
+            g.writeStringField("language", v.language());
+            g.writeFieldName("start");
+            g.writeNumber(seconds(v.start(), u.sampleRate()));
+            g.writeFieldName("end");
+            g.writeNumber(seconds(v.end(), u.sampleRate()));
+            g.writeEndObject();
+        }
+        g.writeEndArray();
     }
 
     private void writeFrames(JsonGenerator g) throws IOException {

@@ -43,7 +43,7 @@ public final class Performance {
      * rule) and builds the animation over the set's morph targets.
      */
     public static Performance of(Utterance utterance, VisemeSet set, AnimationOptions options) {
-        List<TimedLabel> keyframes = PhonemeToViseme.keyframes(utterance.phones(), set);
+        List<TimedLabel> keyframes = PhonemeToViseme.keyframes(utterance, set);
         List<TimedLabel> targetKeys = new ArrayList<>(keyframes.size());
         for (TimedLabel k : keyframes) {
             targetKeys.add(new TimedLabel(set.targetName(k.label()), k.start(), k.end()));
@@ -65,7 +65,7 @@ public final class Performance {
                 set,
                 opts,
                 Collections.unmodifiableList(keyframes),
-                Collections.unmodifiableList(PhonemeToViseme.cues(utterance.phones(), set)),
+                Collections.unmodifiableList(PhonemeToViseme.cues(utterance, set)),
                 animation);
     }
 

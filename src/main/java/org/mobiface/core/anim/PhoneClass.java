@@ -1,15 +1,16 @@
 package org.mobiface.core.anim;
 
-import java.util.HashMap;
-import java.util.Locale;
-import java.util.Map;
+import org.mobiface.core.speech.PhoneAlphabet;
 
 /**
- * The articulatory classes of the speech engine's phones (CMU/ARPAbet names, as FreeTTS emits them)
- * with their coarticulation parameters: the data table of {@link CoarticulatedVisemeTrack}.
+ * The articulatory classes of the speech engines' phones with their coarticulation parameters: the
+ * data table of {@link CoarticulatedVisemeTrack}. Which phone is in which class is data, the
+ * resource {@code phone-classes.txt} beside this class: one commented row per class and alphabet
+ * (CMU for FreeTTS, IPA for espeak-ng), so that every language's p, b, m close the lips and f, v
+ * touch lip to teeth, and a table change needs no code.
  *
- * <p>Columns: the phones; dominance magnitude α (how strongly the phone insists on its own mouth
- * shape against its neighbours); anticipatory rate θ⁻ and carry-over rate θ⁺ in 1/s (how fast its
+ * <p>Columns here: dominance magnitude α (how strongly the phone insists on its own mouth shape
+ * against its neighbours); anticipatory rate θ⁻ and carry-over rate θ⁺ in 1/s (how fast its
  * dominance decays before and after its core: a small θ⁻ means the shape is prepared early); and,
  * for the classes whose contact a viewer checks, the share of the phone held at full contact and
  * the longest ramp into and out of it. The numbers are chosen, not fitted: Cohen &amp; Massaro
@@ -19,44 +20,31 @@ import java.util.Map;
  */
 enum PhoneClass {
     // Silence holds the mouth at rest but yields to neighbours in short pauses.
-    SILENCE("pau h# sil sp brth", 0.6, 30, 30, 0, 0),
+    SILENCE(0.6, 30, 30, 0, 0),
     // Lips must close: the strongest, fastest dominance, and closure is guaranteed over the middle
     // 60 %.
-    BILABIAL("b m p em", 1.0, 30, 40, 0.6, 0.06),
+    BILABIAL(1.0, 30, 40, 0.6, 0.06),
     // Lower lip to upper teeth: guaranteed over the middle half.
-    LABIODENTAL("f v", 1.0, 30, 40, 0.5, 0.06),
+    LABIODENTAL(1.0, 30, 40, 0.5, 0.06),
     // Lip rounding is prepared early, across the consonants before it: slow anticipatory rate.
-    ROUNDED("uw uh ow oy w", 1.0, 12, 25, 0, 0),
+    ROUNDED(1.0, 12, 25, 0, 0),
     // Rhotics round the lips a little and are anticipated a little.
-    RHOTIC("r er axr", 0.7, 20, 25, 0, 0),
+    RHOTIC(0.7, 20, 25, 0, 0),
     // Open vowels: the jaw shape carries the syllable.
-    OPEN_VOWEL("aa ae ah ao aw ay", 0.9, 25, 25, 0, 0),
+    OPEN_VOWEL(0.9, 25, 25, 0, 0),
     // Spread and central vowels.
-    SPREAD_VOWEL("eh ey ih iy ax ix", 0.8, 25, 25, 0, 0),
+    SPREAD_VOWEL(0.8, 25, 25, 0, 0),
     // Post-alveolars protrude the lips visibly.
-    POSTALVEOLAR("ch jh sh zh", 0.8, 25, 30, 0, 0),
+    POSTALVEOLAR(0.8, 25, 30, 0, 0),
     // Tongue between the teeth is visible, the lips are free.
-    DENTAL("th dh", 0.7, 30, 30, 0, 0),
+    DENTAL(0.7, 30, 30, 0, 0),
     // Tongue sounds behind the lips: weak dominance lets the neighbouring vowels shape the mouth.
-    LINGUAL("t d n s z l el en k g ng nx dx y", 0.45, 35, 35, 0, 0),
+    LINGUAL(0.45, 35, 35, 0, 0),
     // /h/ has no mouth shape of its own: it takes the next vowel's.
-    GLOTTAL("hh", 0.2, 40, 40, 0, 0),
-    // Any phone not listed above: middling values, no constraint.
-    OTHER("", 0.6, 30, 30, 0, 0);
+    GLOTTAL(0.2, 40, 40, 0, 0),
+    // Any phone not in the table: middling values, no constraint.
+    OTHER(0.6, 30, 30, 0, 0);
 
-    private static final Map<String, PhoneClass> BY_PHONE = new HashMap<>();
-
-    static {
-        for (PhoneClass c : values()) {
-            for (String p : c.phones) {
-                if (!p.isEmpty() && BY_PHONE.put(p, c) != null) {
-                    throw new ExceptionInInitializerError("phone " + p + " in two classes");
-                }
-            }
-        }
-    }
-
-    private final String[] phones;
     final double dominance;
     final double anticipationRate;
     final double carryOverRate;
@@ -64,13 +52,11 @@ enum PhoneClass {
     final double contactRampSeconds;
 
     PhoneClass(
-            String phones,
             double dominance,
             double anticipationRate,
             double carryOverRate,
             double contactShare,
             double contactRampSeconds) {
-        this.phones = phones.split(" ");
         this.dominance = dominance;
         this.anticipationRate = anticipationRate;
         this.carryOverRate = carryOverRate;
@@ -83,22 +69,25 @@ enum PhoneClass {
         return contactShare > 0;
     }
 
-    /** The phones of the class as written in the table (empty for {@link #OTHER}). */
+    /** The CMU phones of the class as the table lists them (empty for {@link #OTHER}). */
     String[] phones() {
-        return phones.clone();
+        return PhoneClassTable.phones(this, PhoneAlphabet.CMU);
     }
 
     /**
-     * The class of an engine phone: case-insensitive, ARPAbet stress digits ignored ({@code AA1} is
-     * {@code aa}), unknown phones are {@link #OTHER}.
+     * The class of a FreeTTS (CMU) phone: case-insensitive, ARPAbet stress digits ignored ({@code
+     * AA1} is {@code aa}), unknown phones are {@link #OTHER}.
      */
     static PhoneClass of(String phone) {
-        String p = phone.toLowerCase(Locale.ROOT);
-        int end = p.length();
-        while (end > 0 && Character.isDigit(p.charAt(end - 1))) {
-            end--;
-        }
-        PhoneClass c = BY_PHONE.get(p.substring(0, end));
-        return c == null ? OTHER : c;
+        return of(phone, PhoneAlphabet.CMU);
+    }
+
+    /**
+     * The class of a phone in {@code alphabet}; an IPA phone without a row of its own is looked up
+     * without its diacritics (length, nasality, palatalisation ...), unknown phones are {@link
+     * #OTHER}.
+     */
+    static PhoneClass of(String phone, PhoneAlphabet alphabet) {
+        return PhoneClassTable.classOf(phone, alphabet);
     }
 }

@@ -99,7 +99,7 @@ final class VisemeSegments {
             if (s > cursor) {
                 n = put(b, n, cursor, s, REST, PhoneClass.SILENCE);
             }
-            n = put(b, n, s, e, target, PhoneClass.of(phone.label()));
+            n = put(b, n, s, e, target, PhoneClass.of(phone.label(), u.alphabetAt(phone.start())));
             cursor = e;
         }
         if (n > 0 && duration > cursor) {

@@ -70,7 +70,7 @@ final class MarkupReader extends DefaultHandler2 {
 
     private static final String CONTENT_ELEMENTS =
             "an emotion (<anger>, <disgust>, <fear>, <joy>, <neutral>, <sadness>, <surprise>),"
-                    + " <emotion>, <break> or <mark>";
+                    + " <emotion>, <lang>, <break> or <mark>";
 
     private final String source;
     private final SourceText src;
@@ -88,6 +88,10 @@ final class MarkupReader extends DefaultHandler2 {
 
     private final Emotion[] openEmotions = new Emotion[ScriptParser.MAX_DEPTH];
     private final double[] openIntensities = new double[ScriptParser.MAX_DEPTH];
+
+    /** The {@code xml:lang} in force in each open element (inherited), or null. */
+    private final String[] openLanguages = new String[ScriptParser.MAX_DEPTH];
+
     private int depth;
     private boolean rootClosed;
     private int rootEnd;
@@ -100,6 +104,7 @@ final class MarkupReader extends DefaultHandler2 {
 
     private Emotion rawEmotion;
     private double rawIntensity;
+    private String rawLanguage;
     private int rawOffset;
 
     /** Whitespace-only text was seen since the last word of {@link #raw}. */
@@ -274,13 +279,17 @@ final class MarkupReader extends DefaultHandler2 {
         }
         if (depth == 0) {
             startRoot(tagStart, name, attributes);
-            push(name, Emotion.NEUTRAL, 1.0);
+            push(name, Emotion.NEUTRAL, 1.0, language(tagStart, name, attributes));
             return;
         }
         Emotion emotion = Emotion.fromName(name);
         if (emotion != null) {
-            checkAttributes(tagStart, name, attributes, "intensity");
-            push(name, emotion, intensity(tagStart, name, attributes));
+            checkAttributes(tagStart, name, attributes, "intensity", "xml:lang");
+            push(
+                    name,
+                    emotion,
+                    intensity(tagStart, name, attributes),
+                    language(tagStart, name, attributes));
             return;
         }
         switch (name) {
@@ -292,24 +301,41 @@ final class MarkupReader extends DefaultHandler2 {
                         "category",
                         "intensity",
                         "category-set",
-                        "xmlns");
+                        "xmlns",
+                        "xml:lang");
                 requireValue(tagStart, name, attributes, "xmlns", EMOTIONML_NAMESPACE);
                 requireValue(tagStart, name, attributes, "category-set", BIG_SIX_VOCABULARY);
-                push(name, category(tagStart, attributes), intensity(tagStart, name, attributes));
+                push(
+                        name,
+                        category(tagStart, attributes),
+                        intensity(tagStart, name, attributes),
+                        language(tagStart, name, attributes));
+            }
+            case "lang" -> {
+                // SSML 1.1's <lang>: a change of language only; the emotion in force goes on.
+                checkAttributes(tagStart, name, attributes, "xml:lang");
+                if (attributes.getValue("xml:lang") == null) {
+                    throw refuse(tagStart, "<lang> needs xml:lang, such as <lang xml:lang=\"de\">");
+                }
+                push(
+                        name,
+                        openEmotions[depth - 1],
+                        openIntensities[depth - 1],
+                        language(tagStart, name, attributes));
             }
             case "break" -> {
                 checkAttributes(tagStart, name, attributes, "time", "strength");
                 double seconds = breakSeconds(tagStart, attributes);
                 endText();
                 items.add(new ScriptBreak(seconds, src.line(tagStart), src.column(tagStart)));
-                push(name, null, 0);
+                push(name, null, 0, null);
             }
             case "mark" -> {
                 checkAttributes(tagStart, name, attributes, "name");
                 String markName = markName(tagStart, attributes);
                 endText();
                 items.add(new ScriptMark(markName, src.line(tagStart), src.column(tagStart)));
-                push(name, null, 0);
+                push(name, null, 0, null);
             }
             case "speech", "speak" ->
                     throw refuse(tagStart, "<" + name + "> may only be the root element");
@@ -322,7 +348,7 @@ final class MarkupReader extends DefaultHandler2 {
 
     private void startRoot(int tagStart, String name, Attributes attributes) throws SAXException {
         switch (name) {
-            case "speech" -> checkAttributes(tagStart, name, attributes);
+            case "speech" -> checkAttributes(tagStart, name, attributes, "xml:lang");
             case "speak" -> {
                 checkAttributes(
                         tagStart,
@@ -343,14 +369,6 @@ final class MarkupReader extends DefaultHandler2 {
                 }
                 requireValue(tagStart, name, attributes, "xmlns", SSML_NAMESPACE);
                 requireValue(tagStart, name, attributes, "xmlns:xsi", XSI_NAMESPACE);
-                String lang = attributes.getValue("xml:lang");
-                if (lang != null && !LANGUAGE_TAG.matcher(lang).matches()) {
-                    throw refuse(
-                            tagStart,
-                            "<speak xml:lang="
-                                    + quote(lang)
-                                    + ">: expected a language tag such as en or en-US");
-                }
             }
             default ->
                     throw refuse(
@@ -396,7 +414,11 @@ final class MarkupReader extends DefaultHandler2 {
             return;
         }
         double intensity = openIntensities[depth - 1];
-        if (raw != null && rawEmotion == emotion && Double.compare(rawIntensity, intensity) == 0) {
+        String language = openLanguages[depth - 1];
+        if (raw != null
+                && rawEmotion == emotion
+                && Double.compare(rawIntensity, intensity) == 0
+                && java.util.Objects.equals(rawLanguage, language)) {
             if (gap) {
                 raw.append(' ');
             }
@@ -405,6 +427,7 @@ final class MarkupReader extends DefaultHandler2 {
             raw = new StringBuilder();
             rawEmotion = emotion;
             rawIntensity = intensity;
+            rawLanguage = language;
             // Nothing but whitespace and markup was reported since the last tag (else that
             // text would have started this item), so the first word is the first visible
             // character after it.
@@ -423,18 +446,41 @@ final class MarkupReader extends DefaultHandler2 {
                             text,
                             rawEmotion,
                             rawIntensity,
+                            rawLanguage,
                             src.line(rawOffset),
-                            src.column(rawOffset)));
+                            src.column(rawOffset),
+                            rawOffset));
             raw = null;
         }
         gap = false;
     }
 
-    private void push(String name, Emotion emotion, double intensity) {
+    /**
+     * @param language the element's own xml:lang, or null to inherit the parent's
+     */
+    private void push(String name, Emotion emotion, double intensity, String language) {
         openNames[depth] = name;
         openEmotions[depth] = emotion;
         openIntensities[depth] = intensity;
+        openLanguages[depth] =
+                language != null ? language : depth == 0 ? null : openLanguages[depth - 1];
         depth++;
+    }
+
+    /** The element's xml:lang, checked to be a language tag, or null when it has none. */
+    private String language(int tagStart, String element, Attributes attributes)
+            throws SAXException {
+        String lang = attributes.getValue("xml:lang");
+        if (lang != null && !LANGUAGE_TAG.matcher(lang).matches()) {
+            throw refuse(
+                    tagStart,
+                    "<"
+                            + element
+                            + " xml:lang="
+                            + quote(lang)
+                            + ">: expected a language tag such as en, de or pt-BR");
+        }
+        return lang;
     }
 
     // ---- attribute values ----

@@ -15,9 +15,47 @@ public final class Script {
     private final String sourceName;
     private final List<ScriptItem> items;
 
+    /** The decoded source, for telling where a character of a text item came from; or null. */
+    private final SourceText source;
+
+    /** Whether {@link #source} is markup (tags and entities) rather than plain text. */
+    private final boolean markup;
+
     public Script(String sourceName, List<? extends ScriptItem> items) {
+        this(sourceName, items, null, false);
+    }
+
+    Script(String sourceName, List<? extends ScriptItem> items, SourceText source, boolean markup) {
         this.sourceName = Objects.requireNonNull(sourceName, "sourceName");
         this.items = Collections.unmodifiableList(new ArrayList<ScriptItem>(items));
+        this.source = source;
+        this.markup = markup;
+    }
+
+    /**
+     * A script of some of this script's items (a run spoken by one voice), keeping the source so
+     * that {@link #position} still finds their characters.
+     */
+    public Script withItems(List<? extends ScriptItem> subset) {
+        return new Script(sourceName, subset, source, markup);
+    }
+
+    /**
+     * Where character {@code index} of {@code text} (an item of this script) is in the source, as
+     * {@code {line, column}} (1-based, columns in UTF-16 characters like every other position), for
+     * messages that name one character. Walks the source from the item's first character, skipping
+     * what the parser dropped (tags, comments, entity spelling, collapsed whitespace); when the
+     * item was not parsed from a source, or the walk loses step, it answers the item's own
+     * position.
+     */
+    public int[] position(ScriptText text, int index) {
+        int[] start = {text.line(), text.column()};
+        if (source == null || text.sourceOffset() < 0 || index <= 0) {
+            return start;
+        }
+        int at =
+                SourceWalk.offsetOf(source.text(), markup, text.sourceOffset(), text.text(), index);
+        return at < 0 ? start : new int[] {source.line(at), source.column(at)};
     }
 
     /** A neutral script of plain words. */

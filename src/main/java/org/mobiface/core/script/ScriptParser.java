@@ -99,9 +99,11 @@ public final class ScriptParser {
                             collapse(text),
                             Emotion.NEUTRAL,
                             1.0,
+                            null,
                             src.line(first),
-                            src.column(first)));
-            return new Script(source, items);
+                            src.column(first),
+                            first));
+            return new Script(source, items, src, false);
         }
         int root = checkProlog(source, src, first);
         if (root < 0) {
@@ -117,7 +119,7 @@ public final class ScriptParser {
                     src.column(root),
                     "nothing to say: the root element holds no text, break or mark");
         }
-        return new Script(source, items);
+        return new Script(source, items, src, true);
     }
 
     /**

@@ -24,7 +24,9 @@ public final class Utterance {
     private final List<TimedLabel> marks;
     private final List<EmotionSpan> expressions;
     private final List<TimedLabel> chunks;
+    private final List<VoiceSpan> voices;
 
+    /** An utterance of an engine that does not say who spoke: phones are read as CMU. */
     public Utterance(
             int sampleRate,
             short[] pcm,
@@ -33,6 +35,21 @@ public final class Utterance {
             List<TimedLabel> marks,
             List<EmotionSpan> expressions,
             List<TimedLabel> chunks) {
+        this(sampleRate, pcm, words, phones, marks, expressions, chunks, new ArrayList<>());
+    }
+
+    /**
+     * @param voices who spoke which stretch, in order (empty when unknown: phones are then CMU)
+     */
+    public Utterance(
+            int sampleRate,
+            short[] pcm,
+            List<TimedLabel> words,
+            List<TimedLabel> phones,
+            List<TimedLabel> marks,
+            List<EmotionSpan> expressions,
+            List<TimedLabel> chunks,
+            List<VoiceSpan> voices) {
         if (sampleRate <= 0) {
             throw new IllegalArgumentException("sample rate must be positive: " + sampleRate);
         }
@@ -43,6 +60,13 @@ public final class Utterance {
         this.marks = frozen(marks, "marks");
         this.expressions = Collections.unmodifiableList(new ArrayList<>(expressions));
         this.chunks = frozen(chunks, "chunks");
+        for (VoiceSpan v : voices) {
+            if (v.end() > pcm.length) {
+                throw new IllegalArgumentException(
+                        "voice " + v + " ends after the audio (" + pcm.length + " samples)");
+            }
+        }
+        this.voices = Collections.unmodifiableList(new ArrayList<>(voices));
     }
 
     private List<TimedLabel> frozen(List<TimedLabel> list, String what) {
@@ -101,6 +125,26 @@ public final class Utterance {
     /** Emotion spans of the script (neutral text included), in order. */
     public List<EmotionSpan> expressions() {
         return expressions;
+    }
+
+    /**
+     * Who spoke which stretch (engine, voice, language, phone alphabet), in order; may be empty.
+     */
+    public List<VoiceSpan> voices() {
+        return voices;
+    }
+
+    /**
+     * The alphabet of the phone starting at {@code sample}: that of the voice span holding it, CMU
+     * when no span does (an engine that records no voices is FreeTTS-like).
+     */
+    public PhoneAlphabet alphabetAt(long sample) {
+        for (VoiceSpan v : voices) {
+            if (sample >= v.start() && sample < v.end()) {
+                return v.alphabet();
+            }
+        }
+        return PhoneAlphabet.CMU;
     }
 
     /** The concatenated pieces of audio, {@code "speech"} or {@code "break"}, covering it all. */

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.speech.TimedLabel;
+import org.mobiface.core.speech.Utterance;
 
 /**
  * The paper's phoneme-to-viseme step: each phone the speech engine timed becomes the viseme of its
@@ -22,11 +23,35 @@ public final class PhonemeToViseme {
      *     front with {@link VisemeSet#uncovered})
      */
     public static List<TimedLabel> keyframes(List<TimedLabel> phones, VisemeSet set) {
+        return keyframes(phones, set, null);
+    }
+
+    /**
+     * The keyframes of an utterance's phones, each read in the alphabet of the voice that spoke it
+     * (FreeTTS's CMU phones by the set's map rows, espeak-ng's IPA phones by its ipa rows).
+     */
+    public static List<TimedLabel> keyframes(Utterance utterance, VisemeSet set) {
+        return keyframes(utterance.phones(), set, utterance);
+    }
+
+    private static List<TimedLabel> keyframes(
+            List<TimedLabel> phones, VisemeSet set, Utterance alphabets) {
         List<TimedLabel> out = new ArrayList<>(phones.size());
         for (TimedLabel phone : phones) {
-            out.add(new TimedLabel(set.visemeOf(phone.label()), phone.start(), phone.end()));
+            out.add(new TimedLabel(viseme(set, phone, alphabets), phone.start(), phone.end()));
         }
         return Collections.unmodifiableList(out);
+    }
+
+    private static String viseme(VisemeSet set, TimedLabel phone, Utterance alphabets) {
+        return alphabets == null
+                ? set.visemeOf(phone.label())
+                : set.visemeOf(phone.label(), alphabets.alphabetAt(phone.start()));
+    }
+
+    /** The cues of an utterance's phones, each read in its voice's alphabet (see keyframes). */
+    public static List<TimedLabel> cues(Utterance utterance, VisemeSet set) {
+        return cues(utterance.phones(), set, utterance);
     }
 
     /**
@@ -39,6 +64,11 @@ public final class PhonemeToViseme {
      *     the previous one ends (cues need phones in time order, not overlapping)
      */
     public static List<TimedLabel> cues(List<TimedLabel> phones, VisemeSet set) {
+        return cues(phones, set, null);
+    }
+
+    private static List<TimedLabel> cues(
+            List<TimedLabel> phones, VisemeSet set, Utterance alphabets) {
         List<TimedLabel> out = new ArrayList<>();
         String viseme = null;
         long start = 0;
@@ -46,7 +76,7 @@ public final class PhonemeToViseme {
         long previousEnd = 0;
         for (int i = 0; i < phones.size(); i++) {
             TimedLabel phone = phones.get(i);
-            String v = set.visemeOf(phone.label());
+            String v = viseme(set, phone, alphabets);
             if (phone.start() < previousEnd) {
                 throw new IllegalArgumentException(
                         "phone "

@@ -10,6 +10,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
+import org.mobiface.core.speech.PhoneAlphabet;
 
 /**
  * A named, versioned set of visemes (mouth shapes) and the many-to-one map from the speech engine's
@@ -34,6 +35,8 @@ public final class VisemeSet {
     private final Map<String, String> targetByViseme;
     private final Map<String, String> visemeByPhone;
     private final Set<String> phones;
+    private final Map<String, String> visemeByIpa;
+    private final int ipaVersion;
 
     /**
      * @param targetByViseme every viseme, in table order, with its morph target; must hold {@code
@@ -45,7 +48,9 @@ public final class VisemeSet {
             int version,
             String silence,
             Map<String, String> targetByViseme,
-            Map<String, String> visemeByPhone) {
+            Map<String, String> visemeByPhone,
+            Map<String, String> visemeByIpa,
+            int ipaVersion) {
         this.name = Objects.requireNonNull(name, "name");
         this.version = version;
         this.silence = Objects.requireNonNull(silence, "silence");
@@ -59,7 +64,9 @@ public final class VisemeSet {
                 order.add(v);
             }
         }
-        for (Map.Entry<String, String> e : visemeByPhone.entrySet()) {
+        List<Map.Entry<String, String>> rows = new ArrayList<>(visemeByPhone.entrySet());
+        rows.addAll(visemeByIpa.entrySet());
+        for (Map.Entry<String, String> e : rows) {
             if (!targetByViseme.containsKey(e.getValue())) {
                 throw new IllegalArgumentException(
                         "phone '" + e.getKey() + "' maps to unknown viseme '" + e.getValue() + "'");
@@ -69,6 +76,95 @@ public final class VisemeSet {
         this.targetByViseme = Collections.unmodifiableMap(new LinkedHashMap<>(targetByViseme));
         this.visemeByPhone = Collections.unmodifiableMap(new LinkedHashMap<>(visemeByPhone));
         this.phones = Collections.unmodifiableSet(new LinkedHashSet<>(visemeByPhone.keySet()));
+        this.visemeByIpa = Collections.unmodifiableMap(new LinkedHashMap<>(visemeByIpa));
+        this.ipaVersion = ipaVersion;
+    }
+
+    /**
+     * This set with the IPA rows of {@code ipa}, a table of the same set (same name, visemes and
+     * targets) that holds {@code ipa} rows: how a builtin set gets its IPA table.
+     *
+     * @throws IllegalArgumentException if {@code ipa} is not a table of this set
+     */
+    VisemeSet withIpaRows(VisemeSet ipa) {
+        if (!ipa.name.equals(name)
+                || !ipa.silence.equals(silence)
+                || !ipa.targetByViseme.equals(targetByViseme)) {
+            throw new IllegalArgumentException(
+                    "IPA table " + ipa.name + " does not declare the visemes of " + name);
+        }
+        return new VisemeSet(
+                name,
+                version,
+                silence,
+                targetByViseme,
+                visemeByPhone,
+                ipa.visemeByIpa,
+                ipa.version);
+    }
+
+    /** The version of the IPA rows (their own table's), or 0 when the set has none. */
+    public int ipaVersion() {
+        return ipaVersion;
+    }
+
+    /** The IPA phones with a row, lower-case, in table order. */
+    public Set<String> ipaPhones() {
+        return Collections.unmodifiableSet(visemeByIpa.keySet());
+    }
+
+    /**
+     * The viseme of a phone written in {@code alphabet}: CMU phones by the {@code map} rows, IPA
+     * phones by the {@code ipa} rows (a phone without its own row by the row of its base form,
+     * {@link PhoneAlphabet#ipaBase}: {@code ɛ̃ː} as {@code ɛ}).
+     *
+     * @throws IllegalArgumentException if the set has no row for the phone in that alphabet
+     */
+    public String visemeOf(String phone, PhoneAlphabet alphabet) {
+        if (alphabet == PhoneAlphabet.CMU) {
+            return visemeOf(phone);
+        }
+        String v = phone == null ? null : visemeByIpa.get(normalise(phone));
+        if (v == null && phone != null) {
+            v = visemeByIpa.get(normalise(PhoneAlphabet.ipaBase(phone)));
+        }
+        if (v == null) {
+            throw new IllegalArgumentException(
+                    "viseme set " + name + " has no IPA row for phone '" + phone + "'");
+        }
+        return v;
+    }
+
+    /**
+     * Whether {@link #visemeOf(String, PhoneAlphabet)} answers for the phone: a row of its own or,
+     * for IPA, a row for its base form.
+     */
+    public boolean maps(String phone, PhoneAlphabet alphabet) {
+        try {
+            visemeOf(phone, alphabet);
+            return true;
+        } catch (IllegalArgumentException e) {
+            return false;
+        }
+    }
+
+    /** Whether the set has a row of its own for the phone in {@code alphabet}. */
+    public boolean covers(String phone, PhoneAlphabet alphabet) {
+        if (alphabet == PhoneAlphabet.CMU) {
+            return covers(phone);
+        }
+        return phone != null && visemeByIpa.containsKey(normalise(phone));
+    }
+
+    /** Of the given phones in {@code alphabet}, those without a row (in order, once each). */
+    public List<String> uncovered(Collection<String> phonesToCheck, PhoneAlphabet alphabet) {
+        Set<String> missing = new LinkedHashSet<>();
+        for (String p : phonesToCheck) {
+            if (!covers(p, alphabet)) {
+                missing.add(p);
+            }
+        }
+        return Collections.unmodifiableList(new ArrayList<>(missing));
     }
 
     /** The set's name, e.g. {@code facegen16}. */

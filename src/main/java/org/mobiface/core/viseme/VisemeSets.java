@@ -40,25 +40,27 @@ public final class VisemeSets {
             Map<String, VisemeSet> sets = new LinkedHashMap<>();
             for (String name : BUILTIN_NAMES) {
                 String resource = name + ".visemes";
-                VisemeSet set;
-                try (InputStream in = VisemeSets.class.getResourceAsStream(resource)) {
-                    if (in == null) {
-                        throw new IllegalStateException("missing builtin viseme table " + resource);
-                    }
-                    byte[] bytes = readBounded(in, resource);
-                    set =
-                            VisemeTableReader.read(
-                                    resource, VisemeTableReader.decode(resource, bytes));
-                } catch (IOException | InvalidInputException e) {
-                    // Our own resource is broken: a build fault, not the user's.
-                    throw new IllegalStateException("bad builtin viseme table " + resource, e);
-                }
+                // A broken resource of our own is a build fault, not the user's.
+                VisemeSet set = readBuiltin(resource);
                 if (!set.name().equals(name)) {
                     throw new IllegalStateException(resource + " names itself " + set.name());
                 }
-                sets.put(name, set);
+                sets.put(name, set.withIpaRows(readBuiltin(name + ".ipa.visemes")));
             }
             return Collections.unmodifiableMap(sets);
+        }
+    }
+
+    /** A builtin table resource beside this class. */
+    private static VisemeSet readBuiltin(String resource) {
+        try (InputStream in = VisemeSets.class.getResourceAsStream(resource)) {
+            if (in == null) {
+                throw new IllegalStateException("missing builtin viseme table " + resource);
+            }
+            byte[] bytes = readBounded(in, resource);
+            return VisemeTableReader.read(resource, VisemeTableReader.decode(resource, bytes));
+        } catch (IOException | InvalidInputException | IllegalArgumentException e) {
+            throw new IllegalStateException("bad builtin viseme table " + resource, e);
         }
     }
 

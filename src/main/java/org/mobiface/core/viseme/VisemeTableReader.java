@@ -25,7 +25,8 @@ import org.mobiface.core.InvalidInputException;
  * version N           the table's version, 1..999999 (once)
  * silence VISEME      the viseme shown when nothing is said (once; declared by a viseme line)
  * viseme NAME TARGET  a viseme and the morph target it drives (before any map row using it)
- * map PHONE VISEME    one phone's viseme; each phone once, compared case-insensitively
+ * map PHONE VISEME    one engine (CMU) phone's viseme; each phone once, case-insensitively
+ * ipa PHONE VISEME    one IPA phone's viseme (espeak-ng's phones); each once, as for map
  * </pre>
  *
  * A {@code #} that starts a line or follows whitespace starts a comment to the end of the line (so
@@ -103,6 +104,8 @@ final class VisemeTableReader {
         private final Map<String, Integer> visemeLine = new HashMap<>();
         private final Map<String, String> visemeByPhone = new LinkedHashMap<>();
         private final Map<String, Integer> phoneLine = new HashMap<>();
+        private final Map<String, String> visemeByIpa = new LinkedHashMap<>();
+        private final Map<String, Integer> ipaLine = new HashMap<>();
 
         Pass(String source) {
             this.source = source;
@@ -145,14 +148,15 @@ final class VisemeTableReader {
                 case "version" -> version(lineNo, directive, args);
                 case "silence" -> silence(lineNo, directive, args);
                 case "viseme" -> viseme(lineNo, directive, args);
-                case "map" -> map(lineNo, directive, args);
+                case "map" -> map(lineNo, directive, args, visemeByPhone, phoneLine);
+                case "ipa" -> map(lineNo, directive, args, visemeByIpa, ipaLine);
                 default ->
                         throw error(
                                 lineNo,
                                 directive,
                                 "unknown directive '"
                                         + directive.text
-                                        + "'; expected set, version, silence, viseme or map");
+                                        + "'; expected set, version, silence, viseme, map or ipa");
             }
         }
 
@@ -200,7 +204,12 @@ final class VisemeTableReader {
             visemeLine.put(v.text, lineNo);
         }
 
-        private void map(int lineNo, Token directive, List<Token> args) {
+        private void map(
+                int lineNo,
+                Token directive,
+                List<Token> args,
+                Map<String, String> visemeByPhone,
+                Map<String, Integer> phoneLine) {
             arity(lineNo, directive, args, 2, "a phone and its viseme");
             Token phone = args.get(0);
             Token viseme = args.get(1);
@@ -250,11 +259,21 @@ final class VisemeTableReader {
                                 + silence
                                 + " TARGET' line");
             }
-            if (visemeByPhone.isEmpty()) {
+            if (visemeByPhone.isEmpty() && visemeByIpa.isEmpty()) {
                 throw InvalidInputException.at(
-                        source, lastLine, -1, "table maps no phones (no 'map PHONE VISEME' line)");
+                        source,
+                        lastLine,
+                        -1,
+                        "table maps no phones (no 'map PHONE VISEME' or 'ipa PHONE VISEME' line)");
             }
-            return new VisemeSet(name, version, silence, targetByViseme, visemeByPhone);
+            return new VisemeSet(
+                    name,
+                    version,
+                    silence,
+                    targetByViseme,
+                    visemeByPhone,
+                    visemeByIpa,
+                    visemeByIpa.isEmpty() ? 0 : version);
         }
 
         private void arity(int lineNo, Token directive, List<Token> args, int n, String what) {

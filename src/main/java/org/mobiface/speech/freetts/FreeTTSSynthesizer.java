@@ -8,6 +8,7 @@ import com.sun.speech.freetts.VoiceManager;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.script.Script;
@@ -16,10 +17,13 @@ import org.mobiface.core.script.ScriptItem;
 import org.mobiface.core.script.ScriptMark;
 import org.mobiface.core.script.ScriptText;
 import org.mobiface.core.speech.EmotionSpan;
+import org.mobiface.core.speech.PhoneAlphabet;
 import org.mobiface.core.speech.SpeakableEvent;
 import org.mobiface.core.speech.SpeakableListener;
+import org.mobiface.core.speech.SpeakableText;
 import org.mobiface.core.speech.Synthesizer;
 import org.mobiface.core.speech.TimedLabel;
+import org.mobiface.core.speech.VoiceSpan;
 
 /**
  * The project's {@link Synthesizer} on FreeTTS 1.2.2 with the CMU diphone voices {@code kevin16}
@@ -49,6 +53,9 @@ import org.mobiface.core.speech.TimedLabel;
  * identical samples and labels.
  */
 public final class FreeTTSSynthesizer implements Synthesizer {
+    /** The engine's name in an utterance's voice spans and in timelines. */
+    public static final String ENGINE = "freetts";
+
     /** The voice used when none is named. */
     public static final String DEFAULT_VOICE = "kevin16";
 
@@ -179,7 +186,7 @@ public final class FreeTTSSynthesizer implements Synthesizer {
             s.flush();
             for (ScriptItem item : script.items()) {
                 if (item instanceof ScriptText text) {
-                    speakText(s, text);
+                    speakText(s, script, text);
                 } else if (item instanceof ScriptBreak pause) {
                     appendBreak(s, pause);
                 } else if (item instanceof ScriptMark mark) {
@@ -197,14 +204,19 @@ public final class FreeTTSSynthesizer implements Synthesizer {
                     s.phones,
                     s.marks,
                     s.expressions,
-                    s.chunks);
+                    s.chunks,
+                    Collections.singletonList(
+                            new VoiceSpan(
+                                    ENGINE, voiceName, "en", PhoneAlphabet.CMU, 0, s.length)));
         } finally {
             session = null;
             synthesised.clear();
         }
     }
 
-    private void speakText(Session s, ScriptText text) {
+    private void speakText(Session s, Script script, ScriptText text) {
+        EnglishLetters.check(script, text, voiceName);
+        SpeakableText.checkWordLengths(script, text);
         s.textFirst = -1;
         s.textLast = -1;
         synthesised.clear();

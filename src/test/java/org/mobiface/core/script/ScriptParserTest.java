@@ -194,8 +194,8 @@ class ScriptParserTest {
                                 + " xml:lang=\"en-US\">Hello <joy>there</joy></speak>");
         assertEquals(
                 List.of(
-                        new ScriptText("Hello", Emotion.NEUTRAL, 1, 1, 1),
-                        new ScriptText("there", Emotion.JOY, 1, 1, 1)),
+                        new ScriptText("Hello", Emotion.NEUTRAL, 1, "en-us", 1, 1),
+                        new ScriptText("there", Emotion.JOY, 1, "en-us", 1, 1)),
                 s.items());
         assertEquals(
                 List.of(new ScriptText("x", Emotion.NEUTRAL, 1, 1, 1)),
@@ -211,7 +211,8 @@ class ScriptParserTest {
                 1,
                 "http://www.w3.org/2001/10/synthesis");
         assertAt(refused("<speak xml:lang=\"en US\">x</speak>"), 1, 1, "language tag");
-        assertAt(refused("<speech xml:lang=\"en\">x</speech>"), 1, 1, "it takes none");
+        assertAt(refused("<speech xml:lang=\"en US\">x</speech>"), 1, 1, "language tag");
+        assertAt(refused("<speech version=\"1.0\">x</speech>"), 1, 1, "it takes xml:lang");
     }
 
     @Test
