@@ -31,17 +31,6 @@ final class VoiceChoice implements MultiVoiceSynthesizer.VoiceResolver {
 
     private static final Pattern LANGUAGE_TAG = Pattern.compile("[a-z]{1,8}(-[a-z0-9]{1,8})*");
 
-    /** Languages whose espeak-ng 1.51 voice is not the one of the same name. */
-    private static final Map<String, String> ESPEAK_VOICE = new HashMap<>();
-
-    static {
-        ESPEAK_VOICE.put("cmn", "cmn-latn-pinyin");
-        ESPEAK_VOICE.put("zh", "cmn-latn-pinyin");
-        ESPEAK_VOICE.put("zh-cn", "cmn-latn-pinyin");
-        ESPEAK_VOICE.put("zh-hans", "cmn-latn-pinyin");
-        ESPEAK_VOICE.put("cmn-hans", "cmn-latn-pinyin");
-    }
-
     private final String defaultLanguage;
     private final String freettsVoice;
     private final String espeakVoice;
@@ -110,7 +99,7 @@ final class VoiceChoice implements MultiVoiceSynthesizer.VoiceResolver {
         if (isEnglish(l)) {
             return made(freettsVoice, () -> new FreeTTSSynthesizer(freettsVoice));
         }
-        String name = ESPEAK_VOICE.getOrDefault(l, l);
+        String name = EspeakSynthesizer.voiceForLanguage(l);
         return made("espeak:" + name + "/" + l, () -> new EspeakSynthesizer(name, l));
     }
 

@@ -1,7 +1,9 @@
 package org.mobiface.speech.espeak;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptBreak;
@@ -50,6 +52,17 @@ public final class EspeakSynthesizer implements Synthesizer {
     /** espeak-ng's output rate (fixed for its formant voices). */
     public static final int SAMPLE_RATE = 22050;
 
+    /** Languages whose espeak-ng 1.51 voice is not the one of the same name. */
+    private static final Map<String, String> VOICE_OF_LANGUAGE = new HashMap<>();
+
+    static {
+        // 1.51's plain cmn voice reads the tone digits of its own pinyin as English numbers
+        // ("ni three"); cmn-latn-pinyin speaks the same dictionary as Mandarin.
+        for (String l : new String[] {"cmn", "zh", "zh-cn", "zh-hans", "cmn-hans"}) {
+            VOICE_OF_LANGUAGE.put(l, "cmn-latn-pinyin");
+        }
+    }
+
     private final String voiceName;
     private final String language;
     private EspeakEngine engine;
@@ -68,6 +81,14 @@ public final class EspeakSynthesizer implements Synthesizer {
 
     public EspeakSynthesizer(String voiceName) {
         this(voiceName, voiceName);
+    }
+
+    /**
+     * The espeak-ng voice that speaks a language tag: the voice of the same name, except Mandarin
+     * ({@code cmn}, {@code zh}), which is {@code cmn-latn-pinyin}.
+     */
+    public static String voiceForLanguage(String language) {
+        return VOICE_OF_LANGUAGE.getOrDefault(language, language);
     }
 
     /**

@@ -418,7 +418,7 @@ class ScriptParserTest {
     @Test
     void unknownAttribute() {
         InvalidInputException e = refused("<speech>\n<joy level=\"1\">x</joy></speech>");
-        assertAt(e, 2, 1, "<joy> has no attribute \"level\" (it takes intensity)");
+        assertAt(e, 2, 1, "<joy> has no attribute \"level\" (it takes intensity, xml:lang)");
     }
 
     @Test
@@ -681,6 +681,11 @@ class ScriptParserTest {
                 ssml.items()
                         .contains(
                                 new ScriptText(
-                                        "It is good to have you here.", Emotion.JOY, 1, 1, 1)));
+                                        "It is good to have you here.",
+                                        Emotion.JOY,
+                                        1,
+                                        "en-us",
+                                        1,
+                                        1)));
     }
 }

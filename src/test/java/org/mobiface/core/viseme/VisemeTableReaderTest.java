@@ -27,7 +27,7 @@ class VisemeTableReaderTest {
                         "unknown directive",
                         HEADER + "map pau rest\nalias x open\n",
                         "my.visemes:7:1: unknown directive 'alias'; expected set, version,"
-                                + " silence, viseme or map"),
+                                + " silence, viseme, map or ipa"),
                 Arguments.of(
                         "duplicate phone",
                         HEADER + "map aa open\nmap pau rest\nmap AA rest\n",
@@ -92,7 +92,7 @@ class VisemeTableReaderTest {
                 Arguments.of(
                         "no rows",
                         HEADER,
-                        "my.visemes:5: table maps no phones (no 'map PHONE VISEME' line)"),
+                        "my.visemes:5: table maps no phones (no 'map PHONE VISEME' or 'ipa PHONE VISEME' line)"),
                 Arguments.of(
                         "empty file", "", "my.visemes:1: table ends without a 'set NAME' line"),
                 Arguments.of(
