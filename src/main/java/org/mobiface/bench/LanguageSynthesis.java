@@ -27,7 +27,10 @@ public final class LanguageSynthesis {
         public final String language;
         public final String engine;
         public final String voice;
-        public final int words;
+
+        /** Letters of the paragraph (words are not countable by spaces in cmn or ja). */
+        public final int letters;
+
         public final double audioSeconds;
         public final double allocateSeconds;
         public final double coldSeconds;
@@ -37,7 +40,7 @@ public final class LanguageSynthesis {
                 String language,
                 String engine,
                 String voice,
-                int words,
+                int letters,
                 double audioSeconds,
                 double allocateSeconds,
                 double coldSeconds,
@@ -45,7 +48,7 @@ public final class LanguageSynthesis {
             this.language = language;
             this.engine = engine;
             this.voice = voice;
-            this.words = words;
+            this.letters = letters;
             this.audioSeconds = audioSeconds;
             this.allocateSeconds = allocateSeconds;
             this.coldSeconds = coldSeconds;
@@ -102,12 +105,12 @@ public final class LanguageSynthesis {
             Arrays.sort(warm);
             double median =
                     runs % 2 == 1 ? warm[runs / 2] : (warm[runs / 2 - 1] + warm[runs / 2]) / 2;
-            int words = text.trim().split("\\s+").length;
+            int letters = (int) text.codePoints().filter(Character::isLetter).count();
             return new Row(
                     language,
                     engine,
                     synth.voiceName(),
-                    words,
+                    letters,
                     u.durationSeconds(),
                     allocate,
                     cold,

@@ -33,7 +33,7 @@ final class BenchLanguagesCommand implements Callable<Integer> {
         double baseline = rows.get(0).warmRtf();
         BenchCommand.PrintFormat out = new BenchCommand.PrintFormat();
         out.line(
-                "| language | engine, voice | words | audio | allocate | cold RTF | warm RTF"
+                "| language | engine, voice | letters | audio | allocate | cold RTF | warm RTF"
                         + " (median of %d) | warm RTF / FreeTTS English |",
                 runs);
         out.line("|---|---|---|---|---|---|---|---|");
@@ -43,7 +43,7 @@ final class BenchLanguagesCommand implements Callable<Integer> {
                     r.language,
                     r.engine,
                     r.voice,
-                    r.words,
+                    r.letters,
                     r.audioSeconds,
                     r.allocateSeconds,
                     r.coldRtf(),

@@ -149,9 +149,7 @@ final class SayCommand implements Callable<Integer> {
         try (Synthesizer synth = speech.newSynthesizer()) {
             synth.allocate();
             if (first != null) {
-                head.enqueue(
-                        Performance.of(
-                                speech.spoken(first, synth.speak(first, null)), set, options));
+                head.enqueue(Performance.of(synth.speak(first, null), set, options));
             }
             if (interactive) {
                 Thread input =
@@ -225,8 +223,7 @@ final class SayCommand implements Callable<Integer> {
                         continue;
                     }
                     Script s = ScriptParser.parse(source, line);
-                    head.enqueue(
-                            Performance.of(speech.spoken(s, synth.speak(s, null)), set, options));
+                    head.enqueue(Performance.of(synth.speak(s, null), set, options));
                 } catch (InvalidInputException e) {
                     badLines.incrementAndGet();
                     err.println("mobiface: " + e.getMessage());

@@ -14,7 +14,6 @@ import org.mobiface.core.speech.PhoneAlphabet;
 import org.mobiface.core.speech.Synthesizer;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
-import org.mobiface.core.speech.UtteranceBuilder;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
 import org.mobiface.speech.freetts.FreeTTSPhoneSet;
@@ -96,8 +95,8 @@ final class SpeechOptions {
     /**
      * Speaks one script with the voices allocated for it.
      *
-     * @throws InvalidInputException when the script yields no speech at all, or a user's viseme
-     *     table has no row for a phone espeak-ng spoke
+     * @throws InvalidInputException when the script yields no speech at all ({@link
+     *     MultiVoiceSynthesizer}), or a user's viseme table has no row for a phone espeak-ng spoke
      */
     Utterance speak(Script script) {
         try (Synthesizer synth = newSynthesizer()) {
@@ -111,26 +110,13 @@ final class SpeechOptions {
         return new MultiVoiceSynthesizer(new VoiceChoice(lang, voice));
     }
 
-    /**
-     * Refuses an utterance with no speech (never an empty timeline, a zero-frame video or a 44-byte
-     * WAV), and one whose IPA phones a user's table cannot show.
-     */
-    Utterance spoken(Script script, Utterance u) {
-        boolean speech = false;
+    /** Refuses an utterance whose IPA phones a user's table cannot show. */
+    private Utterance spoken(Script script, Utterance u) {
         List<String> ipa = new ArrayList<>();
         for (TimedLabel p : u.phones()) {
-            if (!p.label().equals(UtteranceBuilder.PAUSE)) {
-                speech = true;
-                if (u.alphabetAt(p.start()) == PhoneAlphabet.IPA) {
-                    ipa.add(p.label());
-                }
+            if (u.alphabetAt(p.start()) == PhoneAlphabet.IPA) {
+                ipa.add(p.label());
             }
-        }
-        if (!speech) {
-            throw InvalidInputException.of(
-                    script.sourceName(),
-                    "nothing to say: the script yields no speech (only punctuation, symbols or"
-                            + " breaks)");
         }
         if (visemes != null) {
             VisemeSet set = visemeSet();

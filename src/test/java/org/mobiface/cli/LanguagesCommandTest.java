@@ -100,22 +100,29 @@ class LanguagesCommandTest {
         Files.writeString(
                 dir.resolve("mixed.xml"),
                 "<speech>Good morning, my friend.\n"
-                        + "  <joy xml:lang=\"de\">Guten Morgen, mein Freund!</joy></speech>");
+                        + "  <lang xml:lang=\"de\">Guten Morgen, mein Freund!</lang>\n"
+                        + "  <joy>Thank you.</joy></speech>");
         JsonNode t = timeline("mixed.xml");
         assertEquals("freetts+espeak-ng", t.get("engine").asText());
+        assertEquals("kevin16+de", t.get("voice").asText());
         assertEquals(22050, t.get("sampleRate").asInt(), "the higher of 16 kHz and 22,050 Hz");
         JsonNode voices = t.get("voices");
-        assertEquals(2, voices.size());
+        assertEquals(3, voices.size(), voices.toString());
         assertEquals("kevin16", voices.get(0).get("voice").asText());
         assertEquals("de", voices.get(1).get("voice").asText());
+        assertEquals("kevin16", voices.get(2).get("voice").asText());
         assertEquals(0.0, voices.get(0).get("start").asDouble());
+        for (int i = 1; i < 3; i++) {
+            assertEquals(
+                    voices.get(i - 1).get("end").asDouble(),
+                    voices.get(i).get("start").asDouble(),
+                    "each voice starts on the sample where the one before ends");
+        }
+        assertEquals(t.get("duration").asDouble(), voices.get(2).get("end").asDouble(), 1e-6);
         assertEquals(
-                voices.get(0).get("end").asDouble(),
-                voices.get(1).get("start").asDouble(),
-                "the German starts on the sample where the English ends");
-        assertEquals(t.get("duration").asDouble(), voices.get(1).get("end").asDouble(), 1e-6);
-        assertEquals(
-                List.of("good", "morning", "my", "friend", "Guten", "Morgen", "mein", "Freund"),
+                List.of(
+                        "good", "morning", "my", "friend", "Guten", "Morgen", "mein", "Freund",
+                        "thank", "you"),
                 words(t));
         // Phones tile the clock across the switch.
         double at = 0;
@@ -124,9 +131,9 @@ class LanguagesCommandTest {
             at = p.get("end").asDouble();
         }
         assertEquals(t.get("duration").asDouble(), at, 1e-6);
-        JsonNode joy = t.get("expressions").get(1);
+        JsonNode joy = t.get("expressions").get(2);
         assertEquals("joy", joy.get("emotion").asText());
-        assertTrue(joy.get("start").asDouble() >= voices.get(1).get("start").asDouble());
+        assertTrue(joy.get("start").asDouble() >= voices.get(2).get("start").asDouble());
         assertTrue(assertBilabialsClose(t) >= 3);
     }
 
@@ -174,7 +181,7 @@ class LanguagesCommandTest {
                 "<speech>\n  Hello <joy>and  你好</joy></speech>",
                 StandardCharsets.UTF_8);
         line = refused(Map.of(), "timeline", "zh.xml", "-o", "t.json");
-        assertTrue(line.contains("zh.xml:2:14:") && line.contains("--lang cmn"), line);
+        assertTrue(line.contains("zh.xml:2:19:") && line.contains("--lang cmn"), line);
         line = refused(Map.of(), "timeline", "--text", "Привет", "--wav", "t.wav");
         assertTrue(line.contains("1:1") && line.contains("--lang ru"), line);
     }

@@ -4,6 +4,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
+import java.text.Normalizer;
 import java.util.ArrayList;
 import java.util.EnumMap;
 import java.util.HashMap;
@@ -57,7 +58,7 @@ final class PhoneClassTable {
                 }
                 List<String> phones = BY_CLASS.get(a).computeIfAbsent(c, k -> new ArrayList<>());
                 for (int k = 2; k < t.length; k++) {
-                    String p = t[k].toLowerCase(Locale.ROOT);
+                    String p = normalise(t[k]);
                     if (BY_PHONE.get(a).put(p, c) != null) {
                         throw new IllegalStateException(
                                 RESOURCE + ":" + (i + 1) + ": phone " + p + " in two classes");
@@ -84,6 +85,11 @@ final class PhoneClassTable {
         }
     }
 
+    /** Lower-case, composed (NFC), as the viseme tables compare phones. */
+    private static String normalise(String phone) {
+        return Normalizer.normalize(phone.toLowerCase(Locale.ROOT), Normalizer.Form.NFC);
+    }
+
     /** The table's phones of a class in an alphabet, in table order. */
     static String[] phones(PhoneClass c, PhoneAlphabet alphabet) {
         List<String> p = Holder.BY_CLASS.get(alphabet).get(c);
@@ -96,7 +102,7 @@ final class PhoneClassTable {
      * PhoneClass#OTHER}.
      */
     static PhoneClass classOf(String phone, PhoneAlphabet alphabet) {
-        String p = phone.toLowerCase(Locale.ROOT);
+        String p = normalise(phone);
         Map<String, PhoneClass> table = Holder.BY_PHONE.get(alphabet);
         if (alphabet == PhoneAlphabet.CMU) {
             int end = p.length();
@@ -107,7 +113,7 @@ final class PhoneClassTable {
         }
         PhoneClass c = table.get(p);
         if (c == null && alphabet == PhoneAlphabet.IPA) {
-            c = table.get(PhoneAlphabet.ipaBase(p));
+            c = table.get(normalise(PhoneAlphabet.ipaBase(p)));
         }
         return c == null ? PhoneClass.OTHER : c;
     }

@@ -22,6 +22,9 @@ import org.mobiface.core.script.ScriptText;
  * audio's end. Going up loses nothing of the 16 kHz voice; going down would lose espeak-ng's top
  * band.
  *
+ * <p>A script that yields no speech at all (only punctuation, symbols the voices skip, or breaks)
+ * is refused as the user's error: never an empty timeline, a zero-frame video or a 44-byte WAV.
+ *
  * <p>Voices are allocated when a script first needs them, so a script in one language never loads
  * another engine. Not thread-safe; deallocating frees every voice it allocated.
  */
@@ -82,7 +85,8 @@ public final class MultiVoiceSynthesizer implements Synthesizer {
         List<Synthesizer> voices = new ArrayList<>();
         List<List<ScriptItem>> runs = runs(script, voices);
         if (runs.size() == 1) {
-            return ready(voices.get(0)).speak(script, listener);
+            return SpeakableText.requireSpeech(
+                    script, ready(voices.get(0)).speak(script, listener));
         }
         int rate = 0;
         for (Synthesizer v : voices) {
@@ -95,7 +99,7 @@ public final class MultiVoiceSynthesizer implements Synthesizer {
             append(b, u, runs.get(r).get(0));
             b.flush();
         }
-        return b.finish();
+        return SpeakableText.requireSpeech(script, b.finish());
     }
 
     private Synthesizer ready(Synthesizer s) {

@@ -1,5 +1,7 @@
 package org.mobiface.core.speech;
 
+import java.text.Normalizer;
+
 /**
  * How an engine writes its phones, so that viseme tables and phone classes read each phone in the
  * right alphabet: the same string can mean different sounds ({@code y} is the /j/ of "yes" in CMU
@@ -21,9 +23,10 @@ public enum PhoneAlphabet {
      * nothing would remain.
      */
     public static String ipaBase(String phone) {
-        StringBuilder sb = new StringBuilder(phone.length());
-        for (int i = 0; i < phone.length(); ) {
-            int cp = phone.codePointAt(i);
+        String decomposed = Normalizer.normalize(phone, Normalizer.Form.NFD);
+        StringBuilder sb = new StringBuilder(decomposed.length());
+        for (int i = 0; i < decomposed.length(); ) {
+            int cp = decomposed.codePointAt(i);
             int type = Character.getType(cp);
             boolean mark =
                     type == Character.NON_SPACING_MARK

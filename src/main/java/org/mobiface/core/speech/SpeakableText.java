@@ -56,6 +56,22 @@ public final class SpeakableText {
         }
     }
 
+    /**
+     * @return {@code u}, if it holds at least one phone that is not a pause
+     * @throws InvalidInputException naming the script when it yields no speech at all
+     */
+    public static Utterance requireSpeech(Script script, Utterance u) {
+        for (TimedLabel p : u.phones()) {
+            if (!p.label().equals(UtteranceBuilder.PAUSE)) {
+                return u;
+            }
+        }
+        throw InvalidInputException.of(
+                script.sourceName(),
+                "nothing to say: the script yields no speech (only punctuation, symbols or"
+                        + " breaks)");
+    }
+
     /** Letters of scripts that do not separate words with spaces. */
     static boolean writtenWithoutSpaces(int cp) {
         Character.UnicodeScript sc = Character.UnicodeScript.of(cp);

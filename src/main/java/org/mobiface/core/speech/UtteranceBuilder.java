@@ -83,12 +83,17 @@ public final class UtteranceBuilder {
      */
     public void checkFits(ScriptItem item, long count) {
         if (!fits(count)) {
-            throw InvalidInputException.at(
-                    source,
-                    item.line(),
-                    item.column(),
-                    "the script speaks for more than " + (int) MAX_AUDIO_SECONDS + " s");
+            throw tooLong(item);
         }
+    }
+
+    /** The user's error for a script that speaks longer than the bound, at {@code item}. */
+    public InvalidInputException tooLong(ScriptItem item) {
+        return InvalidInputException.at(
+                source,
+                item.line(),
+                item.column(),
+                "the script speaks for more than " + (int) MAX_AUDIO_SECONDS + " s");
     }
 
     /** Appends a break: zeros, one break chunk, one pause phone. */

@@ -1,5 +1,6 @@
 package org.mobiface.core.viseme;
 
+import java.text.Normalizer;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.Collections;
@@ -247,7 +248,11 @@ public final class VisemeSet {
         return name + "@" + version;
     }
 
+    /**
+     * Lower-case and in Unicode's composed form (NFC): espeak-ng writes some IPA phones decomposed
+     * ({@code o} + combining tilde) where a table may hold the precomposed {@code õ}.
+     */
     static String normalise(String phone) {
-        return phone.toLowerCase(Locale.ROOT);
+        return Normalizer.normalize(phone.toLowerCase(Locale.ROOT), Normalizer.Form.NFC);
     }
 }

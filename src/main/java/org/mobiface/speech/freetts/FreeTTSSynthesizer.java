@@ -6,9 +6,6 @@ import com.sun.speech.freetts.UtteranceProcessor;
 import com.sun.speech.freetts.Voice;
 import com.sun.speech.freetts.VoiceManager;
 import java.util.ArrayDeque;
-import java.util.ArrayList;
-import java.util.Arrays;
-import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.script.Script;
@@ -18,11 +15,10 @@ import org.mobiface.core.script.ScriptMark;
 import org.mobiface.core.script.ScriptText;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.PhoneAlphabet;
-import org.mobiface.core.speech.SpeakableEvent;
 import org.mobiface.core.speech.SpeakableListener;
 import org.mobiface.core.speech.SpeakableText;
 import org.mobiface.core.speech.Synthesizer;
-import org.mobiface.core.speech.TimedLabel;
+import org.mobiface.core.speech.UtteranceBuilder;
 import org.mobiface.core.speech.VoiceSpan;
 
 /**
@@ -64,12 +60,12 @@ public final class FreeTTSSynthesizer implements Synthesizer {
             "com.sun.speech.freetts.en.us.cmu_us_kal.KevinVoiceDirectory";
 
     /** A single break may not be longer than this (a script is bounded; see MAX_AUDIO_SECONDS). */
-    static final double MAX_BREAK_SECONDS = 600;
+    static final double MAX_BREAK_SECONDS = UtteranceBuilder.MAX_BREAK_SECONDS;
 
     /** The most audio one script may produce: half an hour. */
-    static final double MAX_AUDIO_SECONDS = 1800;
+    static final double MAX_AUDIO_SECONDS = UtteranceBuilder.MAX_AUDIO_SECONDS;
 
-    private static final String PAUSE = "pau";
+    private static final String PAUSE = UtteranceBuilder.PAUSE;
 
     private final String voiceName;
     private final int sampleRate;
@@ -177,37 +173,23 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         if (voice == null) {
             throw new IllegalStateException("speak before allocate: " + voiceName);
         }
-        Session s = new Session(script.sourceName(), listener);
+        Session s = new Session(new UtteranceBuilder(sampleRate, script.sourceName(), listener));
         session = s;
         synthesised.clear();
         try {
-            s.event(SpeakableEvent.Type.TOP_OF_QUEUE, 0, script.sourceName(), 0);
-            s.event(SpeakableEvent.Type.SPEAKABLE_STARTED, 0, script.sourceName(), 0);
-            s.flush();
+            s.b.flush();
             for (ScriptItem item : script.items()) {
                 if (item instanceof ScriptText text) {
                     speakText(s, script, text);
                 } else if (item instanceof ScriptBreak pause) {
-                    appendBreak(s, pause);
+                    s.b.appendBreak(pause);
                 } else if (item instanceof ScriptMark mark) {
-                    s.marks.add(new TimedLabel(mark.name(), s.length, s.length));
-                    s.event(SpeakableEvent.Type.MARKER_REACHED, s.length, mark.name(), 0);
+                    s.b.mark(mark);
                 }
-                s.flush();
+                s.b.flush();
             }
-            s.event(SpeakableEvent.Type.SPEAKABLE_ENDED, s.length, script.sourceName(), 0);
-            s.flush();
-            return new org.mobiface.core.speech.Utterance(
-                    sampleRate,
-                    Arrays.copyOf(s.pcm, s.length),
-                    s.words,
-                    s.phones,
-                    s.marks,
-                    s.expressions,
-                    s.chunks,
-                    Collections.singletonList(
-                            new VoiceSpan(
-                                    ENGINE, voiceName, "en", PhoneAlphabet.CMU, 0, s.length)));
+            s.b.voice(new VoiceSpan(ENGINE, voiceName, "en", PhoneAlphabet.CMU, 0, s.b.length()));
+            return s.b.finish();
         } finally {
             session = null;
             synthesised.clear();
@@ -221,7 +203,7 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         s.textLast = -1;
         synthesised.clear();
         guardStages();
-        int itemStart = s.length;
+        int itemStart = s.b.length();
         boolean ok;
         try {
             ok = voice.speak(text.text());
@@ -230,58 +212,21 @@ public final class FreeTTSSynthesizer implements Synthesizer {
             ok = false;
         }
         if (s.overLimit) {
-            throw InvalidInputException.at(
-                    s.source,
-                    text.line(),
-                    text.column(),
-                    "the script speaks for more than " + (int) MAX_AUDIO_SECONDS + " s");
+            throw s.b.tooLong(text);
         }
         if (!ok || s.failure != null) {
-            s.flush();
+            s.b.flush();
             String message =
                     "FreeTTS failed to synthesise \""
                             + excerpt(text.text())
                             + "\""
                             + (s.failure == null ? "" : ": " + s.failure);
-            s.event(SpeakableEvent.Type.SPEAKABLE_FAILED, s.length, message, 0);
-            s.flush();
+            s.b.failed(message);
             throw new IllegalStateException(message, s.failure);
         }
         long start = s.textFirst < 0 ? itemStart : s.textFirst;
         long end = s.textFirst < 0 ? itemStart : s.textLast;
-        s.expressions.add(new EmotionSpan(text.emotion(), text.intensity(), start, end));
-    }
-
-    private void appendBreak(Session s, ScriptBreak pause) {
-        if (pause.seconds() > MAX_BREAK_SECONDS) {
-            throw InvalidInputException.at(
-                    s.source,
-                    pause.line(),
-                    pause.column(),
-                    "break of "
-                            + pause.seconds()
-                            + " s is longer than "
-                            + (int) MAX_BREAK_SECONDS
-                            + " s");
-        }
-        int count = (int) Math.round(pause.seconds() * sampleRate);
-        if (count == 0) {
-            return;
-        }
-        if (s.length + (long) count > s.maxSamples) {
-            throw InvalidInputException.at(
-                    s.source,
-                    pause.line(),
-                    pause.column(),
-                    "the script speaks for more than " + (int) MAX_AUDIO_SECONDS + " s");
-        }
-        int start = s.length;
-        s.ensure(count);
-        Arrays.fill(s.pcm, start, start + count, (short) 0);
-        s.length += count;
-        s.chunks.add(new TimedLabel("break", start, s.length));
-        s.phones.add(new TimedLabel(PAUSE, start, s.length));
-        s.event(SpeakableEvent.Type.PHONEME_STARTED, start, PAUSE, count);
+        s.b.expression(new EmotionSpan(text.emotion(), text.intensity(), start, end));
     }
 
     /** Called by the player (on the calling thread, inside Voice.speak) once per utterance. */
@@ -310,20 +255,15 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         if (count == 0) {
             return; // FreeTTS spoke nothing for it (e.g. only punctuation)
         }
-        if (s.length + (long) count > s.maxSamples) {
+        if (!s.b.fits(count)) {
             s.overLimit = true;
             return;
         }
         PitchmarkAligner.Alignment a = PitchmarkAligner.align(utterance, count);
-        int offset = s.length;
-        s.ensure(count);
-        System.arraycopy(samples, 0, s.pcm, offset, count);
-        s.length += count;
-        s.chunks.add(new TimedLabel("speech", offset, s.length));
+        int offset = s.b.appendSpeech(samples, 0, count);
 
         if (a.phones.length == 0) { // audio without segments: keep the phones gapless
-            s.phones.add(new TimedLabel(PAUSE, offset, s.length));
-            s.event(SpeakableEvent.Type.PHONEME_STARTED, offset, PAUSE, count);
+            s.b.phone(PAUSE, offset, s.b.length());
             return;
         }
         int word = 0;
@@ -332,12 +272,10 @@ public final class FreeTTSSynthesizer implements Synthesizer {
             long end = offset + a.phoneEnds[i];
             while (word < a.words.length && a.wordFirstPhone[word] == i) {
                 long wordEnd = offset + a.phoneEnds[a.wordLastPhone[word]];
-                s.words.add(new TimedLabel(a.words[word], start, wordEnd));
-                s.event(SpeakableEvent.Type.WORD_STARTED, start, a.words[word], wordEnd - start);
+                s.b.word(a.words[word], start, wordEnd);
                 word++;
             }
-            s.phones.add(new TimedLabel(a.phones[i], start, end));
-            s.event(SpeakableEvent.Type.PHONEME_STARTED, start, a.phones[i], end - start);
+            s.b.phone(a.phones[i], start, end);
             if (!PAUSE.equals(a.phones[i])) {
                 if (s.textFirst < 0) {
                     s.textFirst = start;
@@ -352,47 +290,15 @@ public final class FreeTTSSynthesizer implements Synthesizer {
     }
 
     /** The state of one {@link #speak} call. */
-    private final class Session {
-        final String source;
-        final SpeakableListener listener;
-        final long maxSamples = (long) (MAX_AUDIO_SECONDS * sampleRate);
-        short[] pcm = new short[1 << 16];
-        int length;
-        final List<TimedLabel> words = new ArrayList<>();
-        final List<TimedLabel> phones = new ArrayList<>();
-        final List<TimedLabel> marks = new ArrayList<>();
-        final List<TimedLabel> chunks = new ArrayList<>();
-        final List<EmotionSpan> expressions = new ArrayList<>();
-        private final List<SpeakableEvent> pending = new ArrayList<>();
+    private static final class Session {
+        final UtteranceBuilder b;
         long textFirst;
         long textLast;
         boolean overLimit;
         Throwable failure;
 
-        Session(String source, SpeakableListener listener) {
-            this.source = source;
-            this.listener = listener;
-        }
-
-        void ensure(int more) {
-            int needed = length + more;
-            if (pcm.length < needed) {
-                pcm = Arrays.copyOf(pcm, Math.max(needed, pcm.length * 2));
-            }
-        }
-
-        void event(SpeakableEvent.Type type, long position, String text, long duration) {
-            pending.add(new SpeakableEvent(type, position, text, duration, sampleRate));
-        }
-
-        /** Delivers the queued events, outside FreeTTS's call stack. */
-        void flush() {
-            if (listener != null) {
-                for (SpeakableEvent e : pending) {
-                    listener.speakableUpdate(e);
-                }
-            }
-            pending.clear();
+        Session(UtteranceBuilder b) {
+            this.b = b;
         }
     }
 
