@@ -66,58 +66,79 @@ public final class LanguageSynthesis {
 
     private LanguageSynthesis() {}
 
-    /** FreeTTS on English first (the baseline), then espeak-ng on English, then the others. */
+    /**
+     * FreeTTS on English first (the baseline), then espeak-ng on English, then the others. The warm
+     * speaks are interleaved, one round over every voice per run, so that a machine whose load
+     * changes during the measurement affects every voice alike and the ratios stay fair.
+     */
     public static List<Row> measure(int runs) {
         Map<String, String> paragraphs = SampleParagraphs.byLanguage();
-        List<Row> rows = new ArrayList<>();
-        String english = paragraphs.get("en");
-        rows.add(
-                measure(
-                        "en",
-                        FreeTTSSynthesizer.ENGINE,
-                        new FreeTTSSynthesizer(FreeTTSSynthesizer.DEFAULT_VOICE),
-                        english,
-                        runs));
+        List<String> languages = new ArrayList<>();
+        List<String> engines = new ArrayList<>();
+        List<Synthesizer> voices = new ArrayList<>();
+        List<String> texts = new ArrayList<>();
+        languages.add("en");
+        engines.add(FreeTTSSynthesizer.ENGINE);
+        voices.add(new FreeTTSSynthesizer(FreeTTSSynthesizer.DEFAULT_VOICE));
+        texts.add(paragraphs.get("en"));
         for (Map.Entry<String, String> e : paragraphs.entrySet()) {
             String lang = e.getKey();
-            Synthesizer s = new EspeakSynthesizer(EspeakSynthesizer.voiceForLanguage(lang), lang);
-            rows.add(measure(lang, EspeakSynthesizer.ENGINE, s, e.getValue(), runs));
+            languages.add(lang);
+            engines.add(EspeakSynthesizer.ENGINE);
+            voices.add(new EspeakSynthesizer(EspeakSynthesizer.voiceForLanguage(lang), lang));
+            texts.add(e.getValue());
+        }
+        int n = voices.size();
+        double[] allocate = new double[n];
+        double[] cold = new double[n];
+        double[] audio = new double[n];
+        double[][] warm = new double[n][runs];
+        Script[] scripts = new Script[n];
+        try {
+            for (int v = 0; v < n; v++) {
+                scripts[v] = Script.ofText(languages.get(v), texts.get(v));
+                long t0 = System.nanoTime();
+                voices.get(v).allocate();
+                allocate[v] = seconds(t0);
+                t0 = System.nanoTime();
+                Utterance u = voices.get(v).speak(scripts[v], null);
+                cold[v] = seconds(t0);
+                audio[v] = u.durationSeconds();
+            }
+            for (int r = 0; r < runs; r++) {
+                for (int v = 0; v < n; v++) {
+                    long t0 = System.nanoTime();
+                    voices.get(v).speak(scripts[v], null);
+                    warm[v][r] = seconds(t0);
+                }
+            }
+        } finally {
+            for (Synthesizer s : voices) {
+                s.deallocate();
+            }
+        }
+        List<Row> rows = new ArrayList<>();
+        for (int v = 0; v < n; v++) {
+            int letters = (int) texts.get(v).codePoints().filter(Character::isLetter).count();
+            rows.add(
+                    new Row(
+                            languages.get(v),
+                            engines.get(v),
+                            voices.get(v).voiceName(),
+                            letters,
+                            audio[v],
+                            allocate[v],
+                            cold[v],
+                            median(warm[v])));
         }
         return rows;
     }
 
-    private static Row measure(
-            String language, String engine, Synthesizer synth, String text, int runs) {
-        Script script = Script.ofText(language, text);
-        long t0 = System.nanoTime();
-        synth.allocate();
-        double allocate = seconds(t0);
-        try {
-            t0 = System.nanoTime();
-            Utterance u = synth.speak(script, null);
-            double cold = seconds(t0);
-            double[] warm = new double[runs];
-            for (int i = 0; i < runs; i++) {
-                t0 = System.nanoTime();
-                synth.speak(script, null);
-                warm[i] = seconds(t0);
-            }
-            Arrays.sort(warm);
-            double median =
-                    runs % 2 == 1 ? warm[runs / 2] : (warm[runs / 2 - 1] + warm[runs / 2]) / 2;
-            int letters = (int) text.codePoints().filter(Character::isLetter).count();
-            return new Row(
-                    language,
-                    engine,
-                    synth.voiceName(),
-                    letters,
-                    u.durationSeconds(),
-                    allocate,
-                    cold,
-                    median);
-        } finally {
-            synth.deallocate();
-        }
+    private static double median(double[] xs) {
+        double[] s = xs.clone();
+        Arrays.sort(s);
+        int n = s.length;
+        return n % 2 == 1 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
     }
 
     private static double seconds(long t0) {
