@@ -3,6 +3,8 @@ package org.mobiface.speech.espeak;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.mobiface.core.speech.UtteranceMeasures.labels;
+import static org.mobiface.core.speech.UtteranceMeasures.rms;
 
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -42,23 +44,6 @@ class EspeakSynthesizerTest {
 
     private static ScriptText text(String t) {
         return new ScriptText(t, Emotion.NEUTRAL, 1.0, 1, 1);
-    }
-
-    private static List<String> labels(List<TimedLabel> list) {
-        List<String> out = new ArrayList<>();
-        for (TimedLabel t : list) {
-            out.add(t.label());
-        }
-        return out;
-    }
-
-    private static double rms(Utterance u, long start, long end) {
-        double sum = 0;
-        for (long i = start; i < end; i++) {
-            double s = u.sample((int) i);
-            sum += s * s;
-        }
-        return end > start ? Math.sqrt(sum / (end - start)) : 0;
     }
 
     @ParameterizedTest(name = "{0}")

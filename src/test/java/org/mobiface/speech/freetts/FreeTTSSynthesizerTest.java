@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.mobiface.core.speech.UtteranceMeasures.labels;
+import static org.mobiface.core.speech.UtteranceMeasures.rms;
 
 import com.sun.speech.freetts.ProcessException;
 import com.sun.speech.freetts.UtteranceProcessor;
@@ -55,14 +57,6 @@ class FreeTTSSynthesizerTest {
         return new ScriptText(text, emotion, 1.0, 1, 1);
     }
 
-    private static List<String> labels(List<TimedLabel> list) {
-        List<String> out = new ArrayList<>();
-        for (TimedLabel t : list) {
-            out.add(t.label());
-        }
-        return out;
-    }
-
     private static List<String> spokenPhones(Utterance u) {
         List<String> out = new ArrayList<>();
         for (TimedLabel p : u.phones()) {
@@ -71,15 +65,6 @@ class FreeTTSSynthesizerTest {
             }
         }
         return out;
-    }
-
-    private static double rms(Utterance u, long start, long end) {
-        double sum = 0;
-        for (long i = start; i < end; i++) {
-            double s = u.sample((int) i);
-            sum += s * s;
-        }
-        return end > start ? Math.sqrt(sum / (end - start)) : 0;
     }
 
     @Test
