@@ -94,7 +94,9 @@ final class VoiceChoice implements MultiVoiceSynthesizer.VoiceResolver {
     public Synthesizer voiceFor(String language) {
         String l = language == null ? defaultLanguage() : language;
         if (espeakVoice != null && l.equals(defaultLanguage())) {
-            return made("espeak:" + espeakVoice, () -> new EspeakSynthesizer(espeakVoice, l));
+            // Without --lang the voice says what the untagged text is in (espeak:de is German).
+            String spoken = defaultLanguage == null ? espeakVoice : l;
+            return made("espeak:" + espeakVoice, () -> new EspeakSynthesizer(espeakVoice, spoken));
         }
         if (isEnglish(l)) {
             return made(freettsVoice, () -> new FreeTTSSynthesizer(freettsVoice));

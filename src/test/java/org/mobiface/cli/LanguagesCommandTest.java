@@ -138,6 +138,19 @@ class LanguagesCommandTest {
     }
 
     @Test
+    void langEnKeepsFreettsAndEspeakVoicesAreAskedByName()
+            throws IOException, InterruptedException {
+        JsonNode en = timeline("--lang", "en", "--text", "Hello there.");
+        assertEquals("freetts", en.get("engine").asText());
+        assertEquals("kevin16", en.get("voice").asText());
+        assertEquals(16000, en.get("sampleRate").asInt());
+        JsonNode de = timeline("--voice", "espeak:de", "--text", "Guten Tag.");
+        assertEquals("espeak-ng", de.get("engine").asText());
+        assertEquals("de", de.get("voices").get(0).get("language").asText());
+        assertEquals(List.of("Guten", "Tag"), words(de));
+    }
+
+    @Test
     void aCommandRunTwiceIsByteIdentical() throws IOException, InterruptedException {
         String[] args = {"timeline", "--lang", "fr", "--text", "Le petit bateau part demain."};
         CliProcess a = CliProcess.run(dir, args);

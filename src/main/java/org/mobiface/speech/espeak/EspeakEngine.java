@@ -41,8 +41,6 @@ final class EspeakEngine {
     @SuppressWarnings("FieldCanBeLocal") // must stay reachable while the library holds it
     private final EspeakLibrary.SynthCallback callback = this::received;
 
-    private String selectedVoice;
-
     // The capture of the synth in progress.
     private short[] pcm = new short[1 << 16];
     private int pcmCount;
@@ -131,9 +129,7 @@ final class EspeakEngine {
 
     /** Whether espeak-ng has a voice (or language) of this name. */
     synchronized boolean hasVoice(String voice) {
-        boolean ok = lib.espeak_SetVoiceByName(voice) == EspeakLibrary.EE_OK;
-        selectedVoice = ok ? voice : null;
-        return ok;
+        return lib.espeak_SetVoiceByName(voice) == EspeakLibrary.EE_OK;
     }
 
     /** What one synth call produced: samples and events, positions relative to its start. */
@@ -173,10 +169,8 @@ final class EspeakEngine {
     synchronized Capture synth(String voice, String text) {
         // Selecting the voice before every call also resets what a previous call left behind.
         if (lib.espeak_SetVoiceByName(voice) != EspeakLibrary.EE_OK) {
-            selectedVoice = null;
             throw new IllegalStateException("espeak-ng has no voice " + voice);
         }
-        selectedVoice = voice;
         pcmCount = 0;
         eventCount = 0;
         callbackFailure = null;
