@@ -10,9 +10,9 @@ import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
+import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.TextureImage;
-import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.ContactSheet;
@@ -58,7 +58,7 @@ final class AssetsCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Path dir = output != null ? output : FaceModels.home().resolve("assets");
+        Path dir = output != null ? output : Main.home().resolve("assets");
         Files.createDirectories(dir.resolve("textures"));
         MorphMesh head = FaceModels.defaultHead();
         Map<String, Path> manifest = new LinkedHashMap<>();

@@ -10,9 +10,9 @@ import java.util.Map;
 import java.util.TreeMap;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.app.LevelChoice;
+import org.mobiface.core.head.DefaultHead;
+import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
-import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.export.ModelFiles;
 
@@ -128,7 +128,7 @@ final class FaceModels {
         if (m != null) {
             return m;
         }
-        Path file = home().resolve("assets").resolve(levelFile(triangles));
+        Path file = Main.home().resolve("assets").resolve(levelFile(triangles));
         if (Files.isRegularFile(file)) {
             m = ModelFiles.read(file, warnings);
         } else {
@@ -152,11 +152,5 @@ final class FaceModels {
         MorphMesh chosenMesh() {
             return meshes.get(chosen);
         }
-    }
-
-    /** The project's folder (the launcher sets mobiface.home), for assets/. */
-    static Path home() {
-        String h = System.getProperty("mobiface.home");
-        return Paths.get(h == null ? "." : h);
     }
 }
