@@ -39,7 +39,8 @@ import picocli.CommandLine.Option;
             BenchCommand.Blend.class,
             BenchCommand.Render.class,
             BenchLodCommand.class,
-            BenchExportCommand.class
+            BenchExportCommand.class,
+            BenchLanguagesCommand.class
         })
 final class BenchCommand implements Runnable {
     @picocli.CommandLine.Spec picocli.CommandLine.Model.CommandSpec spec;

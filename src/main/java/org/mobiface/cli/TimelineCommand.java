@@ -37,8 +37,9 @@ import picocli.CommandLine.Option;
         name = "timeline",
         mixinStandardHelpOptions = true,
         description = {
-            "Speaks a script with FreeTTS and writes its timeline: words, phonemes, visemes,"
-                    + " expressions and per-frame morph-target weights on the audio clock.",
+            "Speaks a script (FreeTTS for English, espeak-ng for --lang and xml:lang) and writes"
+                    + " its timeline: words, phonemes, visemes, expressions and per-frame"
+                    + " morph-target weights on the audio clock.",
             "Same input and seed give byte-identical output."
         },
         footer = {
@@ -60,6 +61,7 @@ import picocli.CommandLine.Option;
             "  mobiface timeline examples/paper.xml -o paper.json --wav paper.wav",
             "  mobiface timeline --text \"Hello there.\" --format rhubarb --wav hello.wav",
             "  mobiface timeline examples/paper.xml -o paper.dat --dat-frame-rate 30",
+            "  mobiface timeline --lang de --text \"Guten Tag.\" -o de.json",
             ""
         })
 final class TimelineCommand implements Callable<Integer> {
@@ -268,7 +270,7 @@ final class TimelineCommand implements Callable<Integer> {
         switch (chosen) {
             case JSON ->
                     new TimelineWriter(performance, fps, new MouthOfModel(FaceModels.defaultHead()))
-                            .writeJson(buffer, speech.voice);
+                            .writeJson(buffer, null);
             case TSV -> new TimelineWriter(performance, fps, null).writeTsv(buffer);
             case RHUBARB -> text(buffer, RhubarbWriter.json(cues, soundFile));
             case RHUBARB_TSV -> text(buffer, RhubarbWriter.tsv(cues));
