@@ -44,6 +44,12 @@
       <artifactId>freetts</artifactId>
       <version>${freetts.version}</version>
     </dependency>
+    <!-- Optional system libraries loaded at run time (PocketSphinx, espeak-ng): JNA. -->
+    <dependency>
+      <groupId>net.java.dev.jna</groupId>
+      <artifactId>jna</artifactId>
+      <version>5.17.0</version>
+    </dependency>
     <!-- Rendering: JOGL's OpenGL ES 1.x / 2.0 profiles. -->
     <dependency>
       <groupId>org.jogamp.gluegen</groupId>
