@@ -22,6 +22,7 @@ import picocli.CommandLine.Spec;
         },
         subcommands = {
             TimelineCommand.class,
+            RhubarbCommand.class,
             RenderCommand.class,
             SayCommand.class,
             ModelCommand.class,

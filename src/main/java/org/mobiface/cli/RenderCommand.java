@@ -12,7 +12,6 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.TargetBinding;
@@ -45,12 +44,15 @@ import picocli.CommandLine.Option;
             "Examples:",
             "  mobiface render examples/paper.xml -o paper.mp4",
             "  mobiface render --text \"Hello.\" -o hello.mp4 --device generic-es2 --frames frames/",
+            "  mobiface render --audio speech.wav --transcript speech.txt -o speech.mp4",
             ""
         })
 final class RenderCommand implements Callable<Integer> {
     @Mixin ScriptArgument scriptArgument;
 
     @Mixin SpeechOptions speech;
+
+    @Mixin AudioOptions audio;
 
     @Mixin DeviceOptions deviceOptions;
 
@@ -103,11 +105,20 @@ final class RenderCommand implements Callable<Integer> {
         }
         DeviceProfile profile = deviceOptions.profile();
         GlApi api = deviceOptions.glApi(profile);
-        Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
         List<String> warnings = new ArrayList<>();
         MorphMesh model =
                 FaceModels.load(deviceOptions.model, profile, deviceOptions.lod, warnings);
-        Utterance utterance = speech.speak(parsed);
+        Utterance utterance =
+                Speaking.utterance(
+                                scriptArgument,
+                                speech,
+                                audio,
+                                m -> {
+                                    if (!quiet) {
+                                        System.err.println("mobiface: " + m);
+                                    }
+                                })
+                        .utterance;
         Performance performance =
                 Performance.of(utterance, speech.visemeSet(), speech.animationOptions());
         FaceAnimation anim = performance.animation();

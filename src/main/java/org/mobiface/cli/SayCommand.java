@@ -15,6 +15,7 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.Synthesizer;
+import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.EmulatorSession;
@@ -54,6 +55,7 @@ import picocli.CommandLine.Option;
             "  mobiface say examples/paper.xml",
             "  mobiface say --text \"Hello there.\" --device generic-es2",
             "  mobiface say --interactive --device desktop",
+            "  mobiface say --audio speech.wav --transcript speech.txt",
             ""
         })
 final class SayCommand implements Callable<Integer> {
@@ -71,6 +73,8 @@ final class SayCommand implements Callable<Integer> {
     @Mixin ScriptArgument scriptArgument;
 
     @Mixin SpeechOptions speech;
+
+    @Mixin AudioOptions audio;
 
     @Mixin DeviceOptions deviceOptions;
 
@@ -116,7 +120,14 @@ final class SayCommand implements Callable<Integer> {
                 profile.withGl(
                         api == GlApi.ES2 ? DeviceProfile.GlPath.ES2 : DeviceProfile.GlPath.ES1);
         Script first = null;
-        if (!interactive || scriptArgument.script != null || speech.text != null) {
+        Utterance recorded = null;
+        if (audio.audio != null) {
+            if (interactive) {
+                throw InvalidInputException.inField(
+                        "command line", "--audio", "a recording cannot be spoken --interactive");
+            }
+            recorded = Speaking.utterance(scriptArgument, speech, audio, this::info).utterance;
+        } else if (!interactive || scriptArgument.script != null || speech.text != null) {
             if (interactive
                     && scriptArgument.script != null
                     && scriptArgument.script.toString().equals("-")) {
@@ -148,7 +159,9 @@ final class SayCommand implements Callable<Integer> {
         EmulatorSession.Summary summary;
         try (Synthesizer synth = speech.newSynthesizer()) {
             synth.allocate();
-            if (first != null) {
+            if (recorded != null) {
+                head.enqueue(Performance.of(recorded, set, options));
+            } else if (first != null) {
                 head.enqueue(Performance.of(synth.speak(first, null), set, options));
             }
             if (interactive) {
@@ -236,6 +249,13 @@ final class SayCommand implements Callable<Integer> {
             err.println("mobiface: say: internal error: " + Main.oneLine(String.valueOf(e)));
         } finally {
             head.endOfInput();
+        }
+    }
+
+    private void info(String message) {
+        if (!quiet) {
+            err.println("mobiface: say: " + message);
+            err.flush();
         }
     }
 

@@ -11,7 +11,6 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
-import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
@@ -59,6 +58,7 @@ import picocli.CommandLine.Option;
             "  mobiface timeline examples/paper.xml -o paper.json --wav paper.wav",
             "  mobiface timeline --text \"Hello there.\" --format rhubarb --wav hello.wav",
             "  mobiface timeline examples/paper.xml -o paper.dat --dat-frame-rate 30",
+            "  mobiface timeline --audio speech.wav --transcript speech.txt -o speech.json",
             ""
         })
 final class TimelineCommand implements Callable<Integer> {
@@ -124,6 +124,8 @@ final class TimelineCommand implements Callable<Integer> {
     @Mixin ScriptArgument scriptArgument;
 
     @Mixin SpeechOptions speech;
+
+    @Mixin AudioOptions audio;
 
     @Option(
             names = {"-o", "--output"},
@@ -198,9 +200,11 @@ final class TimelineCommand implements Callable<Integer> {
         }
         MachineReadableLog log = new MachineReadableLog(System.err);
         log.start(
-                speech.text != null || scriptArgument.script == null
-                        ? "<text>"
-                        : scriptArgument.script.toString());
+                audio.audio != null
+                        ? audio.audio.toString()
+                        : speech.text != null || scriptArgument.script == null
+                                ? "<text>"
+                                : scriptArgument.script.toString());
         try {
             int code = run(log);
             log.success();
@@ -225,7 +229,6 @@ final class TimelineCommand implements Callable<Integer> {
             RhubarbWriter.checkDatFrameRate(datFrameRate);
         }
         progress(log, 0);
-        Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
         VisemeSet set =
                 speech.visemes == null && chosen.isRhubarb()
                         ? VisemeSets.builtin(RhubarbShapes.PRESTON_BLAIR)
@@ -243,12 +246,17 @@ final class TimelineCommand implements Callable<Integer> {
             }
         }
         progress(log, 0.05);
-        Utterance utterance = speech.speak(parsed);
+        Speaking.Spoken spoken =
+                Speaking.utterance(scriptArgument, speech, audio, m -> note(log, m));
+        Utterance utterance = spoken.utterance;
         progress(log, 0.7);
         Performance performance = Performance.of(utterance, set, speech.animationOptions());
         progress(log, 0.8);
 
-        String soundFile = wav == null ? "" : wav.toAbsolutePath().toString();
+        String soundFile =
+                wav != null
+                        ? wav.toAbsolutePath().toString()
+                        : audio.audio != null ? audio.audio.toAbsolutePath().toString() : "";
         ByteArrayOutputStream buffer = new ByteArrayOutputStream();
         MouthCues cues =
                 chosen.isRhubarb()
@@ -261,7 +269,7 @@ final class TimelineCommand implements Callable<Integer> {
         switch (chosen) {
             case JSON ->
                     new TimelineWriter(performance, fps, new MouthOfModel(FaceModels.defaultHead()))
-                            .writeJson(buffer, speech.voice);
+                            .writeJson(buffer, audio.audio == null ? speech.voice : null);
             case TSV -> new TimelineWriter(performance, fps, null).writeTsv(buffer);
             case RHUBARB -> text(buffer, RhubarbWriter.json(cues, soundFile));
             case RHUBARB_TSV -> text(buffer, RhubarbWriter.tsv(cues));
@@ -284,7 +292,7 @@ final class TimelineCommand implements Callable<Integer> {
             System.err.printf(
                     Locale.ROOT,
                     "mobiface: %s: %.2f s of speech, %d words, %d phones, %d frames at %d fps%n",
-                    parsed.sourceName(),
+                    spoken.source,
                     utterance.durationSeconds(),
                     utterance.words().size(),
                     utterance.phones().size(),
@@ -292,6 +300,15 @@ final class TimelineCommand implements Callable<Integer> {
                     fps);
         }
         return 0;
+    }
+
+    /** A message on stderr: a log line when machine-readable, nothing when quiet. */
+    private void note(MachineReadableLog log, String message) {
+        if (log != null) {
+            log.info(message);
+        } else if (!quiet) {
+            System.err.println("mobiface: " + message);
+        }
     }
 
     private static void progress(MachineReadableLog log, double value) {

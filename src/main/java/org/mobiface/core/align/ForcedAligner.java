@@ -27,7 +27,7 @@ import org.mobiface.core.speech.Utterance;
  * <p>Stages: {@link #features} (resample to {@value #ANALYSIS_RATE} Hz, MFCC, normalise) → {@link
  * Dtw#align} → {@link #boundaryMap} (per reference frame boundary, the recording frame boundary the
  * path pairs with it) → {@link #carry} (each label's start and end through that map, linearly
- * between frame boundaries) → {@link #confidence}.
+ * between frame boundaries) → {@link #confidence} (against {@link #reversedCost}).
  *
  * <p>Limits, said plainly: the warp can only be as good as the acoustic similarity of the two
  * voices; DTW has no notion of a phone, so a word the speaker skips or adds is absorbed by its
@@ -69,8 +69,9 @@ public final class ForcedAligner {
         }
 
         /**
-         * How much closer the aligned frames are than unrelated frames: {@code 1 - pathCost /
-         * baselineCost}, clipped to [0, 1]. See {@link ForcedAligner#confidence}.
+         * How much better the transcript explains the recording than its own sounds reversed:
+         * {@code 1 - pathCost / baselineCost}, clipped to [0, 1]. See {@link
+         * ForcedAligner#confidence}.
          */
         public double confidence() {
             return confidence;
@@ -81,7 +82,7 @@ public final class ForcedAligner {
             return pathCost;
         }
 
-        /** Mean feature distance between frames paired without regard to time. */
+        /** Mean feature distance along the best path of the reversed reference. */
         public double baselineCost() {
             return baselineCost;
         }
@@ -100,7 +101,7 @@ public final class ForcedAligner {
         WarpPath path = Dtw.align(a, b, RADIUS);
         double[] map = boundaryMap(path, a.length, b.length);
         Utterance u = carry(reference, recording, map);
-        double baseline = baselineCost(a, b);
+        double baseline = reversedCost(a, b);
         return new Result(u, confidence(path.meanCost(), baseline), path.meanCost(), baseline);
     }
 
@@ -226,27 +227,23 @@ public final class ForcedAligner {
     }
 
     /**
-     * Mean distance between reference frame i and recording frame {@code (i * 7919 + 17) mod m}
-     * over all i: frames paired without regard to time, the cost a warp of unrelated audio would
-     * find before DTW's freedom to choose lowers it.
+     * The mean path cost of the best warp of the reference played backwards onto the recording: the
+     * same voice, the same sounds in the same amounts, but in an order unrelated to the
+     * recording's. It is what DTW's freedom alone achieves on material that does not match.
      */
-    static double baselineCost(float[][] a, float[][] b) {
-        double sum = 0;
-        int count = 0;
+    static double reversedCost(float[][] a, float[][] b) {
+        float[][] r = new float[a.length][];
         for (int i = 0; i < a.length; i++) {
-            for (int r = 0; r < 4; r++) {
-                int j = (int) (((long) i * 7919 + 17 + r * 104729L) % b.length);
-                sum += Dtw.distance(a[i], b[j]);
-                count++;
-            }
+            r[i] = a[a.length - 1 - i];
         }
-        return sum / count;
+        return Dtw.align(r, b, RADIUS).meanCost();
     }
 
     /**
-     * {@code 1 - pathCost / baselineCost}, clipped to [0, 1]. Measured (docs/alignment.md): about
-     * 0.5 for a recording of the transcript by another voice, 0.55–0.65 for the same voice, and
-     * below 0.3 for a transcript of other words.
+     * {@code 1 - pathCost / reversedCost}, clipped to [0, 1]: how much better the transcript in its
+     * order explains the recording than the same sounds in reverse. Measured (docs/alignment.md):
+     * 0.37 for FreeTTS kevin, 0.18–0.19 for espeak-ng reading the transcript, 0.00–0.04 for a
+     * transcript of other words and 0.01 for white noise.
      */
     static double confidence(double pathCost, double baselineCost) {
         if (!(baselineCost > 0)) {

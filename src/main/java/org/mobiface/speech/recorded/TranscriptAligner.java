@@ -22,10 +22,10 @@ import org.mobiface.core.speech.Utterance;
  */
 public final class TranscriptAligner {
     /** Below this the transcript is taken not to be what the recording says. */
-    public static final double REJECT_BELOW = 0.20;
+    public static final double REJECT_BELOW = 0.06;
 
     /** Below this a warning says the match is poor. */
-    public static final double WARN_BELOW = 0.35;
+    public static final double WARN_BELOW = 0.12;
 
     /** Reference speech this many times longer or shorter than the recording is refused. */
     static final double MAX_DURATION_RATIO = 4;
@@ -79,7 +79,7 @@ public final class TranscriptAligner {
             warnings.accept(
                     String.format(
                             Locale.ROOT,
-                            "%s matches %s poorly (alignment confidence %.2f; %.2f or more is"
+                            "warning: %s matches %s poorly (alignment confidence %.2f; %.2f or more is"
                                     + " usual): check the transcript",
                             transcriptName,
                             recording.source(),
