@@ -26,7 +26,11 @@ import org.mobiface.speech.freetts.FreeTTSSynthesizer;
  */
 class RhubarbCommandTest {
     private static final Set<String> SHAPES = Set.of("A", "B", "C", "D", "E", "F", "G", "H", "X");
-    private static final ObjectMapper JSON = new ObjectMapper();
+    private static final ObjectMapper JSON =
+            new ObjectMapper()
+                    .enable(
+                            com.fasterxml.jackson.databind.DeserializationFeature
+                                    .FAIL_ON_TRAILING_TOKENS);
 
     @TempDir static Path dir;
 

@@ -17,7 +17,7 @@ import org.mobiface.core.speech.Utterance;
  */
 public final class SynthesisBenchmark {
     /** The measured paragraph: 199 words, 14 sentences of ordinary prose. */
-    static final String PARAGRAPH =
+    public static final String PARAGRAPH =
             "The small harbour town wakes up slowly in the winter. Fishing boats leave before"
                     + " the sun rises, and their engines echo across the quiet water. By eight"
                     + " o'clock the bakery on the corner has sold most of its bread, and the"

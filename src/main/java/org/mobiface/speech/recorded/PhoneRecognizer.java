@@ -52,6 +52,9 @@ public final class PhoneRecognizer {
         Pointer cmd_ln_init(Pointer inout, Pointer defn, int strict, Object... args);
 
         int cmd_ln_free_r(Pointer config);
+
+        /** NULL silences the library's log (it would otherwise go to stderr or stdout). */
+        void err_set_logfp(Pointer stream);
     }
 
     interface PocketSphinx extends Library {
@@ -112,10 +115,9 @@ public final class PhoneRecognizer {
         }
         if (libraries == null) {
             try {
-                libraries =
-                        new Libraries(
-                                Native.load("sphinxbase", SphinxBase.class),
-                                Native.load("pocketsphinx", PocketSphinx.class));
+                SphinxBase base = Native.load("sphinxbase", SphinxBase.class);
+                base.err_set_logfp(null);
+                libraries = new Libraries(base, Native.load("pocketsphinx", PocketSphinx.class));
             } catch (UnsatisfiedLinkError e) {
                 throw InvalidInputException.of(
                         source,

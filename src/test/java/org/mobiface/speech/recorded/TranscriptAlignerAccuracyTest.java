@@ -46,12 +46,18 @@ class TranscriptAlignerAccuracyTest {
         rows.forEach(System.out::println);
     }
 
-    private AlignmentErrors check(GroundTruth truth) {
+    private AlignmentErrors check(GroundTruth truth) throws java.io.IOException {
+        long t0 = System.nanoTime();
         ForcedAligner.Result r =
                 new TranscriptAligner(reference)
                         .align(Script.ofText("<text>", TEXT), "<text>", truth.recording, w -> {});
+        double seconds = (System.nanoTime() - t0) / 1e9;
         AlignmentErrors e = AlignmentErrors.of(truth, r.utterance());
         rows.add(e.row(r.confidence()));
+        String corpus = System.getProperty("mobiface.alignCorpus");
+        if (corpus != null) {
+            AlignmentCorpus.write(Path.of(corpus), truth, TEXT, r.utterance(), seconds);
+        }
         return e;
     }
 
