@@ -384,8 +384,16 @@ public final class WavReader {
             offset += n;
         }
 
+        /** Reads until {@code want} bytes or the end (a loop: Android 26 has no readNBytes). */
         int readUpTo(byte[] buf, int want) throws IOException {
-            int n = in.readNBytes(buf, 0, want);
+            int n = 0;
+            while (n < want) {
+                int r = in.read(buf, n, want - n);
+                if (r < 0) {
+                    break;
+                }
+                n += r;
+            }
             offset += n;
             return n;
         }
