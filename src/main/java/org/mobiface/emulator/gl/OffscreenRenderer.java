@@ -20,6 +20,7 @@ import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.FixedPointBlender;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.FaceCamera;
 
 /**
  * Renders a face model without a window: a JOGL offscreen auto drawable (an FBO) on the real OpenGL

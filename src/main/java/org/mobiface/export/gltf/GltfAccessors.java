@@ -7,7 +7,7 @@ import java.nio.ByteOrder;
 import java.util.Base64;
 import java.util.HashMap;
 import java.util.Map;
-import org.mobiface.core.model.ModelLimits;
+import org.mobiface.core.format.ModelLimits;
 
 /**
  * The binary side of a glTF file: buffers (GLB chunk, data: URI or external file), buffer views and
@@ -215,7 +215,6 @@ final class GltfAccessors {
         return out;
     }
 
-    /** Reads {@code count} elements of {@code comps} components from a view, bounds checked. */
     /** Checks that {@code count} elements starting at {@code off} lie inside the view. */
     private void checkFits(View v, long off, int count, int elem, int cs, String ptr) {
         if (off % cs != 0) {
