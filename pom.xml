@@ -48,9 +48,9 @@
       <artifactId>freetts</artifactId>
       <version>${freetts.version}</version>
     </dependency>
-    <!-- Other languages: libespeak-ng (GPL-3, an optional Debian system library) is loaded at run
-         time through JNA, so nothing of espeak-ng is linked or shipped; JNA needs no C glue and
-         finds the library by name. -->
+    <!-- Optional system libraries loaded at run time through JNA: libespeak-ng (GPL-3, other
+         languages) and PocketSphinx (phone recognition of recordings), both Debian packages, so
+         nothing of them is linked or shipped; JNA needs no C glue and finds a library by name. -->
     <dependency>
       <groupId>net.java.dev.jna</groupId>
       <artifactId>jna</artifactId>

@@ -13,6 +13,7 @@ import org.mobiface.core.app.SpokenLines;
 import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Synthesizer;
+import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.EmulatorSession;
@@ -52,6 +53,7 @@ import picocli.CommandLine.Option;
             "  mobiface say examples/paper.xml",
             "  mobiface say --text \"Hello there.\" --device generic-es2",
             "  mobiface say --interactive --device desktop",
+            "  mobiface say --audio speech.wav --transcript speech.txt",
             ""
         })
 final class SayCommand implements Callable<Integer> {
@@ -69,6 +71,8 @@ final class SayCommand implements Callable<Integer> {
     @Mixin ScriptArgument scriptArgument;
 
     @Mixin SpeechOptions speech;
+
+    @Mixin AudioOptions audio;
 
     @Mixin DeviceOptions deviceOptions;
 
@@ -114,7 +118,14 @@ final class SayCommand implements Callable<Integer> {
                 profile.withGl(
                         api == GlApi.ES2 ? DeviceProfile.GlPath.ES2 : DeviceProfile.GlPath.ES1);
         Script first = null;
-        if (!interactive || scriptArgument.script != null || speech.text != null) {
+        Utterance recorded = null;
+        if (audio.audio != null) {
+            if (interactive) {
+                throw InvalidInputException.inField(
+                        "command line", "--audio", "a recording cannot be spoken --interactive");
+            }
+            recorded = Speaking.utterance(scriptArgument, speech, audio, this::info).utterance;
+        } else if (!interactive || scriptArgument.script != null || speech.text != null) {
             if (interactive
                     && scriptArgument.script != null
                     && scriptArgument.script.toString().equals("-")) {
@@ -145,7 +156,9 @@ final class SayCommand implements Callable<Integer> {
         SpokenLines input = null;
         try (Synthesizer synth = speech.newSynthesizer()) {
             synth.allocate();
-            if (first != null) {
+            if (recorded != null) {
+                head.enqueue(Performance.of(recorded, set, options));
+            } else if (first != null) {
                 head.enqueue(Performance.of(synth.speak(first, null), set, options));
             }
             if (interactive) {
@@ -222,6 +235,13 @@ final class SayCommand implements Callable<Integer> {
                 e instanceof IOException
                         ? "say: cannot read stdin: " + Main.oneLine(e.getMessage())
                         : "say: internal error: " + Main.oneLine(String.valueOf(e)));
+    }
+
+    private void info(String message) {
+        if (!quiet) {
+            err.println("mobiface: say: " + message);
+            err.flush();
+        }
     }
 
     private void warn(String message) {
