@@ -21,6 +21,7 @@
     <junit.version>5.14.5</junit.version>
     <archunit.version>1.4.1</archunit.version>
     <jmh.version>1.37</jmh.version>
+    <lwjgl.version>3.4.3</lwjgl.version>
     <!-- Natives of the platform the build runs on; the launcher and CI are linux-amd64. -->
     <jogl.natives>natives-linux-amd64</jogl.natives>
   </properties>
@@ -98,6 +99,15 @@
       <version>${jmh.version}</version>
     </dependency>
 
+    <!-- WebP textures (EXT_texture_webp): a pure-Java ImageIO reader, registered with
+         javax.imageio by ServiceLoader; ImageIO is AWT, so it lives outside the core behind the
+         core's TextureCodec seam (docs/model-formats.md). -->
+    <dependency>
+      <groupId>com.twelvemonkeys.imageio</groupId>
+      <artifactId>imageio-webp</artifactId>
+      <version>3.12.0</version>
+    </dependency>
+
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
@@ -107,6 +117,34 @@
       <groupId>com.tngtech.archunit</groupId>
       <artifactId>archunit-junit5</artifactId>
       <version>${archunit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- Tests only: meshoptimizer's own encoder and native decoder (LWJGL bindings) to check
+         the pure-Java EXT_meshopt_compression decoder against, and to benchmark it. -->
+    <dependency>
+      <groupId>org.lwjgl</groupId>
+      <artifactId>lwjgl</artifactId>
+      <version>${lwjgl.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.lwjgl</groupId>
+      <artifactId>lwjgl</artifactId>
+      <version>${lwjgl.version}</version>
+      <classifier>natives-linux</classifier>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.lwjgl</groupId>
+      <artifactId>lwjgl-meshoptimizer</artifactId>
+      <version>${lwjgl.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.lwjgl</groupId>
+      <artifactId>lwjgl-meshoptimizer</artifactId>
+      <version>${lwjgl.version}</version>
+      <classifier>natives-linux</classifier>
       <scope>test</scope>
     </dependency>
   </dependencies>
