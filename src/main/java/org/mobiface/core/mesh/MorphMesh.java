@@ -17,8 +17,18 @@ public final class MorphMesh {
     private final List<MorphTarget> targets;
     private final Map<String, Integer> targetIndex;
     private final Map<String, FeaturePoint> featurePoints;
+    private final float[] headBounds; // null unless withHeadBounds gave them
 
     public MorphMesh(Mesh base, List<MorphTarget> targets, List<FeaturePoint> featurePoints) {
+        this(base, targets, featurePoints, null);
+    }
+
+    private MorphMesh(
+            Mesh base,
+            List<MorphTarget> targets,
+            List<FeaturePoint> featurePoints,
+            float[] headBounds) {
+        this.headBounds = headBounds == null ? null : headBounds.clone();
         this.base = Objects.requireNonNull(base, "base");
         this.targets = Collections.unmodifiableList(new ArrayList<>(targets));
         Map<String, Integer> idx = new LinkedHashMap<>();
@@ -69,5 +79,21 @@ public final class MorphMesh {
     /** Feature points by MPEG-4 id, in insertion order. */
     public Map<String, FeaturePoint> featurePoints() {
         return featurePoints;
+    }
+
+    /**
+     * The same model with the bounds of its head as the file tells them (a skinned avatar's
+     * vertices on its head joint), {minX, minY, minZ, maxX, maxY, maxZ}.
+     */
+    public MorphMesh withHeadBounds(float[] bounds) {
+        if (bounds.length != 6) {
+            throw new IllegalArgumentException("bounds need 6 values");
+        }
+        return new MorphMesh(base, targets, new ArrayList<>(featurePoints.values()), bounds);
+    }
+
+    /** The head's bounds the file gave ({@link #withHeadBounds}), or null if unknown. */
+    public float[] headBounds() {
+        return headBounds == null ? null : headBounds.clone();
     }
 }

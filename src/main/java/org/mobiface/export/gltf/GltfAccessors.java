@@ -28,8 +28,16 @@ final class GltfAccessors {
     private final byte[] glbBin;
     private final GltfReader.Resolver resolver;
     private final Map<Integer, byte[]> buffers = new HashMap<>();
+    private final Map<Integer, View> decoded = new HashMap<>(); // EXT_meshopt_compression views
+    private final String source;
 
-    GltfAccessors(GltfJson json, JsonNode root, byte[] glbBin, GltfReader.Resolver resolver) {
+    GltfAccessors(
+            String source,
+            GltfJson json,
+            JsonNode root,
+            byte[] glbBin,
+            GltfReader.Resolver resolver) {
+        this.source = source;
         this.json = json;
         this.root = root;
         this.glbBin = glbBin;
@@ -112,6 +120,17 @@ final class GltfAccessors {
     View view(int i, String from) throws IOException {
         JsonNode v = json.element(root, "bufferViews", i, from);
         String ptr = "/bufferViews/" + i;
+        JsonNode meshopt = GltfMeshopt.of(json, v, ptr);
+        if (meshopt != null) {
+            View d = decoded.get(i);
+            if (d == null) {
+                byte[] bytes = GltfMeshopt.decode(json, source, v, meshopt, ptr, this);
+                int stride = (int) json.integer(v, "byteStride", ptr, 4, 252, 0);
+                d = new View(bytes, 0, bytes.length, stride);
+                decoded.put(i, d);
+            }
+            return d;
+        }
         int bi = json.index(v, "buffer", ptr);
         byte[] b = buffer(bi, ptr + "/buffer");
         long declared =
@@ -132,6 +151,11 @@ final class GltfAccessors {
 
     private JsonNode buffers(int i) {
         return root.get("buffers").get(i);
+    }
+
+    /** The JSON of buffer {@code i} (already checked by {@link #buffer}). */
+    JsonNode bufferJson(int i) {
+        return buffers(i);
     }
 
     static int componentSize(int type) {

@@ -61,7 +61,13 @@ public final class GltfReader {
     private static final int CHUNK_BIN = 0x004E4942;
 
     private static final Set<String> SUPPORTED_REQUIRED =
-            new HashSet<>(Arrays.asList("KHR_mesh_quantization", "KHR_materials_unlit"));
+            new HashSet<>(
+                    Arrays.asList(
+                            "KHR_mesh_quantization",
+                            "KHR_materials_unlit",
+                            "KHR_texture_transform",
+                            GltfMeshopt.NAME,
+                            "EXT_texture_webp"));
 
     private static final ObjectMapper MAPPER =
             new ObjectMapper(
@@ -176,7 +182,7 @@ public final class GltfReader {
         return new Build(
                         source,
                         root,
-                        new GltfAccessors(new GltfJson(source), root, bin, resolver),
+                        new GltfAccessors(source, new GltfJson(source), root, bin, resolver),
                         codec,
                         warnings)
                 .run();
@@ -263,6 +269,14 @@ public final class GltfReader {
         final Map<String, Material> materials = new LinkedHashMap<>();
         final Map<Integer, String> imageNames = new LinkedHashMap<>();
         final Map<String, TextureImage> textures = new LinkedHashMap<>();
+        final Map<String, GltfTextureTransform> uvTransforms = new LinkedHashMap<>();
+        Transform[] world = new Transform[0]; // per node the scene reached
+        VrmExpressions vrm;
+        Set<Integer> headNodes = new HashSet<>(); // the head joint and the joints under it
+        final float[] head = { // bounds of the vertices skinned to the head
+            Float.MAX_VALUE, Float.MAX_VALUE, Float.MAX_VALUE,
+            -Float.MAX_VALUE, -Float.MAX_VALUE, -Float.MAX_VALUE
+        };
 
         Build(
                 String source,
@@ -282,6 +296,7 @@ public final class GltfReader {
         static final class Block {
             int base;
             int count;
+            int mesh;
             Transform transform;
             JsonNode targets;
             String targetsPtr;
@@ -299,9 +314,18 @@ public final class GltfReader {
                 }
                 material(i, "/materials");
             }
+            vrm = VrmExpressions.read(json, root);
             List<Object[]> instances = instances();
+            int headNode = vrm.headNode >= 0 ? vrm.headNode : GltfSkins.headByName(root);
+            if (headNode >= 0) {
+                headNodes = GltfSkins.subtree(json, root, headNode);
+            }
             for (Object[] inst : instances) {
-                addMesh((Integer) inst[0], (Transform) inst[1], (String) inst[2]);
+                addMesh(
+                        (Integer) inst[0],
+                        (Transform) inst[1],
+                        (String) inst[2],
+                        (Integer) inst[3]);
             }
             if (parts.isEmpty()) {
                 throw InvalidInputException.of(
@@ -336,7 +360,8 @@ public final class GltfReader {
                             new ArrayList<>(textures.values()));
             List<MorphTarget> targets =
                     targets(pos, nor, SparseTargets.positionEpsilon(base.boundsDiagonal()));
-            return new MorphMesh(base, targets, featurePoints());
+            MorphMesh model = new MorphMesh(base, targets, featurePoints());
+            return head[0] <= head[3] ? model.withHeadBounds(head) : model;
         }
 
         void checkAsset() {
@@ -359,15 +384,12 @@ public final class GltfReader {
                                 "/extensionsRequired/" + i,
                                 "extension " + clip(e) + " is not supported");
                     }
-                    if (e.equals("KHR_materials_unlit")) {
-                        warnings.add(source + ": KHR_materials_unlit materials are drawn lit");
-                    }
                 }
             }
         }
 
         /** (mesh index, world transform, node pointer) for each mesh the scene shows. */
-        List<Object[]> instances() {
+        List<Object[]> instances() throws IOException {
             List<Object[]> out = new ArrayList<>();
             JsonNode nodes = json.array(root, "nodes", "");
             JsonNode scenes = json.array(root, "scenes", "");
@@ -414,18 +436,52 @@ public final class GltfReader {
             } else {
                 JsonNode meshes = json.array(root, "meshes", "");
                 for (int m = 0; meshes != null && m < meshes.size(); m++) {
-                    out.add(new Object[] {m, Transform.IDENTITY, "/meshes/" + m});
+                    out.add(new Object[] {m, Transform.IDENTITY, "/meshes/" + m, -1});
                 }
                 return out;
             }
             boolean[] seen = new boolean[nodeCount];
+            world = new Transform[nodeCount];
             for (int r : roots) {
                 visit(r, Transform.IDENTITY, 0, seen, out);
             }
-            return out;
+            // Skinned meshes: the bind pose, once every joint's world transform is known.
+            Map<Integer, Transform> bind = new LinkedHashMap<>();
+            List<Object[]> kept = new ArrayList<>();
+            for (Object[] inst : out) {
+                int skin = (Integer) inst[3];
+                if (skin >= 0) {
+                    if (!bind.containsKey(skin)) {
+                        Transform b = GltfSkins.bindTransform(json, root, acc, skin, world);
+                        if (b == null) {
+                            warnings.add(
+                                    source
+                                            + ": /skins/"
+                                            + skin
+                                            + ": the joints are not in one bind pose; the mesh is"
+                                            + " drawn as stored");
+                            b = Transform.IDENTITY;
+                        }
+                        bind.put(skin, b);
+                    }
+                    Transform use = bind.get(skin);
+                    if (!use.isFinite() || Math.abs(use.determinant()) < 1e-30) {
+                        warnings.add(
+                                source
+                                        + ": "
+                                        + inst[2]
+                                        + ": degenerate skin transform (zero scale); mesh skipped");
+                        continue;
+                    }
+                    inst[1] = use;
+                }
+                kept.add(inst);
+            }
+            return kept;
         }
 
-        void visit(int n, Transform parent, int depth, boolean[] seen, List<Object[]> out) {
+        void visit(int n, Transform parent, int depth, boolean[] seen, List<Object[]> out)
+                throws IOException {
             String ptr = "/nodes/" + n;
             if (seen[n]) {
                 throw json.error(
@@ -464,19 +520,23 @@ public final class GltfReader {
             }
             Transform world =
                     local.isIdentity() ? parent : parent.isIdentity() ? local : parent.times(local);
+            this.world[n] = world;
             if (node.get("mesh") != null) {
                 int mesh = json.index(node, "mesh", ptr);
-                // A skinned mesh: its stored vertices are the bind pose; the node's transform does
-                // not apply to it (glTF 2.0, "Skins"), and joints are not evaluated.
-                Transform use = node.get("skin") != null ? Transform.IDENTITY : world;
-                if (!use.isFinite() || Math.abs(use.determinant()) < 1e-30) {
+                // A skinned mesh: the node's transform does not apply to it (glTF 2.0, "Skins");
+                // its bind pose comes from the joints once all are known (GltfSkins).
+                int skin = node.get("skin") != null ? json.index(node, "skin", ptr) : -1;
+                if (skin >= 0) {
+                    json.element(root, "skins", skin, ptr + "/skin");
+                    out.add(new Object[] {mesh, null, ptr, skin});
+                } else if (!world.isFinite() || Math.abs(world.determinant()) < 1e-30) {
                     warnings.add(
                             source
                                     + ": "
                                     + ptr
                                     + ": degenerate transform (zero scale); mesh skipped");
                 } else {
-                    out.add(new Object[] {mesh, use, ptr});
+                    out.add(new Object[] {mesh, world, ptr, -1});
                 }
             }
             JsonNode children = json.array(node, "children", ptr);
@@ -492,7 +552,7 @@ public final class GltfReader {
             }
         }
 
-        void addMesh(int meshIndex, Transform t, String instanceKey) throws IOException {
+        void addMesh(int meshIndex, Transform t, String instanceKey, int skin) throws IOException {
             String mptr = "/meshes/" + meshIndex;
             JsonNode mesh = json.element(root, "meshes", meshIndex, mptr);
             JsonNode prims = json.array(mesh, "primitives", mptr);
@@ -527,6 +587,8 @@ public final class GltfReader {
                     throw json.error(pptr, "more than " + ModelLimits.MAX_PARTS + " primitives");
                 }
                 JsonNode targets = json.array(prim, "targets", pptr);
+                String material = material(prim, pptr);
+                GltfTextureTransform uvt = uvTransforms.get(material);
                 String key =
                         instanceKey
                                 + "|"
@@ -536,10 +598,16 @@ public final class GltfReader {
                                 + "|"
                                 + attrs.get("TEXCOORD_0")
                                 + "|"
-                                + (targets == null ? "" : targets.toString());
+                                + (targets == null ? "" : targets.toString())
+                                + "|"
+                                + (uvt == null ? "" : uvt.key());
                 Integer bi = blocks.get(key);
                 if (bi == null) {
-                    bi = addBlock(attrs, pptr, t, targets, names, mptr);
+                    bi = addBlock(attrs, pptr, t, targets, names, mptr, uvt);
+                    blockList.get(bi).mesh = meshIndex;
+                    if (skin >= 0 && !headNodes.isEmpty()) {
+                        addHead(blockList.get(bi), attrs, pptr + "/attributes", skin);
+                    }
                     blocks.put(key, bi);
                 }
                 if (!meshFirstBlock.containsKey(meshIndex)) {
@@ -575,7 +643,6 @@ public final class GltfReader {
                             pptr,
                             "more than " + ModelLimits.MAX_TRIANGLES + " triangles in the scene");
                 }
-                String material = material(prim, pptr);
                 JsonNode extras = json.object(prim, "extras", pptr);
                 String partName =
                         extras == null ? null : json.string(extras, "name", pptr + "/extras");
@@ -610,7 +677,8 @@ public final class GltfReader {
                 Transform t,
                 JsonNode targets,
                 List<String> names,
-                String mptr)
+                String mptr,
+                GltfTextureTransform uvTransform)
                 throws IOException {
             String aptr = pptr + "/attributes";
             long room = ModelLimits.MAX_VERTICES - (long) vertexCount;
@@ -631,6 +699,9 @@ public final class GltfReader {
             if (attrs.get("TEXCOORD_0") != null) {
                 int ta = json.index(attrs, "TEXCOORD_0", aptr);
                 uv = sameCount(ta, aptr + "/TEXCOORD_0", n, 2);
+                if (uvTransform != null) {
+                    uvTransform.apply(uv);
+                }
             }
             if (!t.isIdentity()) {
                 t.points(p);
@@ -686,6 +757,21 @@ public final class GltfReader {
             }
             blockList.add(b);
             return blockList.size() - 1;
+        }
+
+        /** Widens the head bounds by the block's vertices skinned to the head joints. */
+        void addHead(Block b, JsonNode attrs, String aptr, int skin) throws IOException {
+            boolean[] in =
+                    GltfSkins.headVertices(json, root, acc, attrs, aptr, skin, headNodes, b.count);
+            for (int i = 0; in != null && i < b.count; i++) {
+                if (in[i]) {
+                    for (int c = 0; c < 3; c++) {
+                        float v = positions[3 * (b.base + i) + c];
+                        head[c] = Math.min(head[c], v);
+                        head[c + 3] = Math.max(head[c + 3], v);
+                    }
+                }
+            }
         }
 
         /** A node transform can overflow floats that were fine in the file. */
@@ -804,13 +890,25 @@ public final class GltfReader {
                                         + ": texCoord other than 0 is drawn with TEXCOORD_0");
                     }
                     texture = texture(json.index(tex, "index", tptr), tptr + "/index", unique);
+                    GltfTextureTransform uvt = GltfTextureTransform.of(json, tex, tptr);
+                    if (uvt != null) {
+                        uvTransforms.put(unique, uvt);
+                    }
                 }
+            }
+            double[] emitted = GltfMaterialLook.emitted(json, m, ptr);
+            if (emitted != null) {
+                GltfMaterialLook.lift(diffuse, emitted);
             }
             // glTF has no specular colour: approximate the Phong look from the roughness, unless
             // the file is ours and kept the exact values in extras.
             float level = 0.5f * (1 - roughness);
             float[] specular = {level, level, level};
             float shininess = 128f * (1 - roughness) * (1 - roughness);
+            if (GltfMaterialLook.unlit(json, m, ptr)) {
+                specular = new float[3]; // unlit: no highlight (lighting itself stays)
+                shininess = 0;
+            }
             JsonNode extras = json.object(m, "extras", ptr);
             if (extras != null) {
                 double[] s = json.numbers(extras, "mobifaceSpecular", ptr + "/extras", 3);
@@ -840,6 +938,16 @@ public final class GltfReader {
         String texture(int ti, String from, String material) throws IOException {
             JsonNode tex = json.element(root, "textures", ti, from);
             String ptr = "/textures/" + ti;
+            JsonNode texExt = json.object(tex, "extensions", ptr);
+            JsonNode webp =
+                    texExt == null
+                            ? null
+                            : json.object(texExt, "EXT_texture_webp", ptr + "/extensions");
+            if (tex.get("source") == null && webp != null && webp.get("source") != null) {
+                // EXT_texture_webp without a fallback image: the WebP image is the texture.
+                tex = webp;
+                ptr = ptr + "/extensions/EXT_texture_webp";
+            }
             if (tex.get("source") == null) {
                 warnings.add(
                         source
@@ -913,6 +1021,7 @@ public final class GltfReader {
 
         /** Targets merged by name over all blocks, in order of first appearance. */
         List<MorphTarget> targets(float[] basePos, float[] baseNor, float eps) throws IOException {
+            Map<String, List<Object[]>> byMeshTarget = new LinkedHashMap<>();
             Map<String, List<MorphTarget>> pieces = new LinkedHashMap<>();
             Map<String, List<Integer>> offsets = new LinkedHashMap<>();
             for (Block b : blockList) {
@@ -975,6 +1084,9 @@ public final class GltfReader {
                     MorphTarget piece = SparseTargets.fromDeltas(name, b.count, dp, dn, eps);
                     pieces.computeIfAbsent(name, k -> new ArrayList<>()).add(piece);
                     offsets.computeIfAbsent(name, k -> new ArrayList<>()).add(b.base);
+                    byMeshTarget
+                            .computeIfAbsent(b.mesh + "|" + t, k -> new ArrayList<>())
+                            .add(new Object[] {piece, b.base});
                 }
             }
             if (pieces.size() > ModelLimits.MAX_TARGETS) {
@@ -1006,6 +1118,14 @@ public final class GltfReader {
                     }
                 }
                 out.add(new MorphTarget(e.getKey(), v, dp, dn));
+            }
+            VrmTargets.addExpressions(vrm, byMeshTarget, out, vertexCount, eps, source, warnings);
+            if (out.size() > ModelLimits.MAX_TARGETS) {
+                throw InvalidInputException.of(
+                        source,
+                        out.size()
+                                + " morph targets and VRM expressions exceed the limit of "
+                                + ModelLimits.MAX_TARGETS);
             }
             return out;
         }

@@ -60,7 +60,11 @@ public final class GltfWriter {
         w.build();
         byte[] bin = w.bin.toByteArray();
         w.root.putArray("buffers").addObject().put("byteLength", bin.length);
-        byte[] json = w.json();
+        return container(w.json(), bin);
+    }
+
+    /** The GLB container of a JSON chunk and a binary chunk, each padded to 4 bytes. */
+    static byte[] container(byte[] json, byte[] bin) {
         int jsonPad = (4 - json.length % 4) % 4;
         int binPad = (4 - bin.length % 4) % 4;
         int total = 12 + 8 + json.length + jsonPad + 8 + bin.length + binPad;
