@@ -3,9 +3,13 @@ package org.mobiface.cli;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.GlApi;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
-/** The options of commands that render: device profile, GL path, screen size, model, LOD. */
+/**
+ * The options of commands that render: device profile, GL path, screen size, model and roles
+ * ({@link ModelOptions}), LOD.
+ */
 final class DeviceOptions {
     @Option(
             names = "--device",
@@ -28,13 +32,7 @@ final class DeviceOptions {
             description = "Screen size in pixels; overrides the profile's.")
     String size;
 
-    @Option(
-            names = "--model",
-            paramLabel = "MODEL",
-            description =
-                    "Face model: an OBJ set folder, .gltf, .glb or .mfm file (default: the"
-                            + " default head).")
-    String model;
+    @Mixin ModelOptions models;
 
     @Option(
             names = "--lod",

@@ -9,11 +9,13 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.DefaultHead;
 import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.DeviceProfile;
+import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.export.ModelFiles;
 
 /**
@@ -160,6 +162,15 @@ final class FaceModels {
         MorphMesh chosenMesh() {
             return meshes.get(chosen);
         }
+    }
+
+    /**
+     * The camera for a model: null for the default head (the renderers frame it whole, as the paper
+     * shows it), else framed on its head ({@link HeadBounds}: the head joint of a skinned avatar,
+     * else the region its face targets move), so a full-body avatar shows its face.
+     */
+    static FaceCamera camera(String model, MorphMesh m) {
+        return isDefault(model) ? null : new FaceCamera(HeadBounds.of(m), 0);
     }
 
     /** The project's folder (the launcher sets mobiface.home), for assets/. */

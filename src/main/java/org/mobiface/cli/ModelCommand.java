@@ -15,6 +15,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
@@ -85,7 +86,14 @@ final class ModelCommand implements Runnable {
             for (MorphTarget t : m.targets()) {
                 names.add(t.name());
             }
-            TargetRoles roles = TargetRoles.resolve(names, null);
+            TargetRoles roles = ModelOptions.roles(m, model.mapping());
+            String visemes = roles.autoVisemes();
+            String framing =
+                    switch (HeadBounds.source(m)) {
+                        case HEAD_JOINT -> "on the head (the vertices skinned to its head joint)";
+                        case FACE_TARGETS -> "on the face (the region its morph targets move)";
+                        default -> "on the whole model";
+                    };
             long compact = BinaryModelFormat.memoryBytes(m);
             long dense = BinaryModelFormat.denseFloatBytes(m);
             PrintStream out = System.out;
@@ -119,6 +127,10 @@ final class ModelCommand implements Runnable {
                         g.writeString(r);
                     }
                     g.writeEndArray();
+                    g.writeStringField("visemeSet", visemes);
+                    g.writeStringField("visemeSetReason", roles.autoVisemesReason());
+                    g.writeStringField(
+                            "framing", HeadBounds.source(m).name().toLowerCase(Locale.ROOT));
                     g.writeArrayFieldStart("missingRoles");
                     for (String r : roles.missingRoles()) {
                         g.writeString(r);
@@ -167,6 +179,14 @@ final class ModelCommand implements Runnable {
                         String.join(" ", roles.roles().keySet()));
                 if (!roles.missingRoles().isEmpty()) {
                     out.printf(Locale.ROOT, "missing roles %s%n", roles.message());
+                }
+                out.printf(
+                        Locale.ROOT,
+                        "visemes       %s (--visemes auto: %s)%n",
+                        visemes,
+                        roles.autoVisemesReason());
+                if (!model.isDefault()) {
+                    out.printf(Locale.ROOT, "framing       %s%n", framing);
                 }
                 out.printf(
                         Locale.ROOT,

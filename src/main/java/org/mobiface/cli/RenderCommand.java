@@ -12,10 +12,13 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.model.RoleMapping;
+import org.mobiface.core.model.TargetRoles;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.TargetBinding;
+import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlUnavailableException;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -105,13 +108,15 @@ final class RenderCommand implements Callable<Integer> {
         GlApi api = deviceOptions.glApi(profile);
         Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
         List<String> warnings = new ArrayList<>();
-        MorphMesh model =
-                FaceModels.load(deviceOptions.model, profile, deviceOptions.lod, warnings);
+        ModelOptions models = deviceOptions.models;
+        MorphMesh model = FaceModels.load(models.model, profile, deviceOptions.lod, warnings);
+        RoleMapping mapping = models.mapping();
+        TargetRoles roles = ModelOptions.roles(model, mapping);
         Utterance utterance = speech.speak(parsed);
         Performance performance =
-                Performance.of(utterance, speech.visemeSet(), speech.animationOptions());
+                Performance.of(utterance, speech.visemeSet(roles), speech.animationOptions());
         FaceAnimation anim = performance.animation();
-        TargetBinding binding = new TargetBinding(anim.targetNames(), model);
+        TargetBinding binding = new TargetBinding(anim.targetNames(), model, mapping);
         if (!binding.missing().isEmpty()) {
             warnings.add(
                     "the model has no target for "
@@ -163,6 +168,10 @@ final class RenderCommand implements Callable<Integer> {
                         ffmpeg ? new VideoEncoder(output, w, h, fps, wavForVideo) : null) {
             if (glInfo) {
                 System.err.println("mobiface: GL: " + renderer.glInfo());
+            }
+            FaceCamera camera = FaceModels.camera(models.model, model);
+            if (camera != null) {
+                renderer.setCamera(camera);
             }
             float[] animWeights = new float[anim.targetCount()];
             float[] modelWeights = new float[binding.modelTargetCount()];

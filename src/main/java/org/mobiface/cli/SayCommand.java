@@ -12,6 +12,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.model.RoleMapping;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.Synthesizer;
@@ -125,7 +126,6 @@ final class SayCommand implements Callable<Integer> {
             }
             first = ScriptInput.read(scriptArgument.script, speech.text);
         }
-        VisemeSet set = speech.visemeSet();
         AnimationOptions options = speech.animationOptions();
         if (!EmulatorWindow.displayAvailable()) {
             // Before anything loads GL: JOGL's failing initialisation prints stack traces itself.
@@ -137,9 +137,12 @@ final class SayCommand implements Callable<Integer> {
             return Main.EXIT_BAD_INPUT;
         }
         List<String> warnings = new ArrayList<>();
+        ModelOptions modelOptions = deviceOptions.models;
         FaceModels.Levels levels =
-                models.load(deviceOptions.model, profile, deviceOptions.lod, warnings);
+                models.load(modelOptions.model, profile, deviceOptions.lod, warnings);
         warnings.forEach(this::warn);
+        RoleMapping mapping = modelOptions.mapping();
+        VisemeSet set = speech.visemeSet(ModelOptions.roles(levels.chosenMesh(), mapping));
 
         AtomicInteger badLines = new AtomicInteger();
         TalkingHeadMidlet head =
@@ -173,6 +176,7 @@ final class SayCommand implements Callable<Integer> {
                             head,
                             this::printGlInfo,
                             this::warn);
+            session.bindWith(mapping, m -> FaceModels.camera(modelOptions.model, m));
             try {
                 summary = session.run();
             } catch (GlUnavailableException e) {

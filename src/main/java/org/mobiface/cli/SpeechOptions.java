@@ -5,6 +5,7 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.BlendMode;
 import org.mobiface.core.anim.InterpolationMode;
+import org.mobiface.core.model.TargetRoles;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Synthesizer;
 import org.mobiface.core.speech.Utterance;
@@ -34,7 +35,8 @@ final class SpeechOptions {
             names = "--visemes",
             paramLabel = "SET|FILE",
             description =
-                    "Viseme set: facegen16 (default, the paper's Table 1), mpeg4, oculus15,"
+                    "Viseme set: auto (default: what the model can show; facegen16, the paper's"
+                            + " Table 1, on the default head), facegen16, mpeg4, oculus15, vrm5,"
                             + " preston-blair, or a table file (docs/visemes.md).")
     String visemes;
 
@@ -64,9 +66,27 @@ final class SpeechOptions {
     @Option(names = "--no-blink", description = "Do not blink.")
     boolean noBlink;
 
-    /** The chosen set; a user table must cover every phone FreeTTS can emit. */
+    /** Whether the set follows the model ({@code --visemes auto}, the default). */
+    boolean autoVisemes() {
+        return visemes == null || visemes.equals("auto");
+    }
+
+    /** The chosen set for the default head (auto is facegen16 there). */
     VisemeSet visemeSet() {
-        VisemeSet set = VisemeSets.resolve(visemes == null ? VisemeSets.DEFAULT : visemes);
+        return visemeSet(null);
+    }
+
+    /**
+     * The chosen set; {@code auto} (the default) takes the one the model's roles call for ({@link
+     * TargetRoles#autoVisemes()}), facegen16 without roles. A user table must cover every phone
+     * FreeTTS can emit.
+     */
+    VisemeSet visemeSet(TargetRoles roles) {
+        VisemeSet set =
+                autoVisemes()
+                        ? VisemeSets.builtin(
+                                roles == null ? VisemeSets.DEFAULT : roles.autoVisemes())
+                        : VisemeSets.resolve(visemes);
         List<String> missing = set.uncovered(FreeTTSPhoneSet.phones());
         if (!missing.isEmpty()) {
             throw InvalidInputException.inField(

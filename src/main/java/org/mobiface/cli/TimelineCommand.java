@@ -5,15 +5,22 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.mesh.MorphTarget;
+import org.mobiface.core.model.RoleMapping;
+import org.mobiface.core.model.TargetRoles;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.PhonemeToViseme;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
+import org.mobiface.emulator.TargetBinding;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.MouthOfModel;
 import org.mobiface.export.TimelineWriter;
@@ -42,6 +49,8 @@ import picocli.CommandLine.Option;
             "Examples:",
             "  mobiface timeline examples/paper.xml -o paper.json --wav paper.wav",
             "  mobiface timeline --text \"Hello there.\" --format rhubarb",
+            "  mobiface timeline examples/paper.xml --model avatar.glb -o avatar.json",
+            "    (frames' weights keyed by the avatar's own targets: jawOpen, viseme_aa, ...)",
             ""
         })
 final class TimelineCommand implements Callable<Integer> {
@@ -54,6 +63,8 @@ final class TimelineCommand implements Callable<Integer> {
     @Mixin ScriptArgument scriptArgument;
 
     @Mixin SpeechOptions speech;
+
+    @Mixin ModelOptions models;
 
     @Option(
             names = {"-o", "--output"},
@@ -94,18 +105,45 @@ final class TimelineCommand implements Callable<Integer> {
                     "command line", "--fps", "expected 1 to 240, got " + fps);
         }
         Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
+        MorphMesh model = null;
+        RoleMapping mapping = models.mapping();
+        TargetRoles roles = null;
+        if (!FaceModels.isDefault(models.model)) {
+            List<String> warnings = new ArrayList<>();
+            model = FaceModels.read(models.model, warnings);
+            if (!quiet) {
+                ModelCommand.warnAll(warnings);
+            }
+            roles = ModelOptions.roles(model, mapping);
+        }
         VisemeSet set =
                 speech.visemes == null && format == Format.RHUBARB
                         ? VisemeSets.builtin("preston-blair")
-                        : speech.visemeSet();
+                        : speech.visemeSet(roles);
         Utterance utterance = speech.speak(parsed);
         Performance performance = Performance.of(utterance, set, speech.animationOptions());
 
         ByteArrayOutputStream buffer = new ByteArrayOutputStream();
         switch (format) {
-            case JSON ->
-                    new TimelineWriter(performance, fps, new MouthOfModel(FaceModels.defaultHead()))
-                            .writeJson(buffer, speech.voice);
+            case JSON -> {
+                TimelineWriter writer =
+                        new TimelineWriter(
+                                performance, fps, new MouthOfModel(FaceModels.defaultHead()));
+                if (model != null) {
+                    List<String> names = new ArrayList<>();
+                    for (MorphTarget t : model.targets()) {
+                        names.add(t.name());
+                    }
+                    TargetBinding binding =
+                            new TargetBinding(
+                                    performance.animation().targetNames(), model, mapping);
+                    if (!quiet && binding.warning("the model") != null) {
+                        System.err.println("mobiface: warning: " + binding.warning("the model"));
+                    }
+                    writer.keyedBy(names, binding);
+                }
+                writer.writeJson(buffer, speech.voice);
+            }
             case TSV -> new TimelineWriter(performance, fps, null).writeTsv(buffer);
             case RHUBARB ->
                     TimelineWriter.writeRhubarb(

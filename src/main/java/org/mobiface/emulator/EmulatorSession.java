@@ -6,8 +6,11 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
+import java.util.function.Function;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.model.RoleMapping;
 import org.mobiface.emulator.FrameTimings.Stage;
+import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -84,6 +87,8 @@ public final class EmulatorSession {
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
     private TargetBinding binding;
+    private RoleMapping roles;
+    private Function<MorphMesh, FaceCamera> framing;
     private float[] modelWeights;
     private int level = -1;
     private boolean wireframe;
@@ -135,6 +140,16 @@ public final class EmulatorSession {
         this.onGlReady = onGlReady;
         this.warnings = warnings;
         this.fixedBlend = settings.device().blending() == DeviceProfile.Blending.FIXED;
+    }
+
+    /**
+     * How the model's targets play the animation's roles (the user's {@code --roles} file) and how
+     * each level is framed (null: the renderer's own camera on the whole model). Call before {@link
+     * #run}.
+     */
+    public void bindWith(RoleMapping roles, Function<MorphMesh, FaceCamera> framing) {
+        this.roles = roles;
+        this.framing = framing;
     }
 
     /** The host of the talking head (its lifecycle: P pauses through it). */
@@ -289,7 +304,10 @@ public final class EmulatorSession {
         }
         renderer = next;
         renderer.setWireframe(wireframe);
-        binding = new TargetBinding(head.targetNames(), model);
+        if (framing != null) {
+            renderer.setCamera(framing.apply(model));
+        }
+        binding = new TargetBinding(head.targetNames(), model, roles);
         modelWeights = new float[binding.modelTargetCount()];
         triangles = model.base().triangleCount();
         if (level < 0) {

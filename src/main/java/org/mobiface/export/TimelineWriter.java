@@ -16,6 +16,7 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
+import org.mobiface.emulator.TargetBinding;
 
 /**
  * Writes a {@link Performance} as the documented timeline formats: mobiface's JSON (DESIGN.md
@@ -31,6 +32,8 @@ public final class TimelineWriter {
     private final Performance performance;
     private final int fps;
     private final MouthProbe mouth;
+    private List<String> modelTargets; // null: frames keyed by the animation's own targets
+    private TargetBinding binding;
 
     /**
      * @param mouth measures the mouth for the weights of a frame, or null to leave it out
@@ -42,6 +45,21 @@ public final class TimelineWriter {
         this.performance = performance;
         this.fps = fps;
         this.mouth = mouth;
+    }
+
+    /**
+     * Keys the frames' weights by a model's own target names (an avatar's {@code jawOpen}, {@code
+     * viseme_aa}, VRM {@code aa}) instead of the animation's roles, through the binding a renderer
+     * would use, so the timeline drives that avatar in another engine. {@code mouth} is still
+     * measured from the animation's weights.
+     */
+    public TimelineWriter keyedBy(List<String> modelTargetNames, TargetBinding modelBinding) {
+        if (modelTargetNames.size() != modelBinding.modelTargetCount()) {
+            throw new IllegalArgumentException("names and binding disagree");
+        }
+        this.modelTargets = modelTargetNames;
+        this.binding = modelBinding;
+        return this;
     }
 
     /** Measures mouth opening and width (FAPU-normalised) of the face blended with weights. */
@@ -134,6 +152,8 @@ public final class TimelineWriter {
         FaceAnimation anim = performance.animation();
         List<String> names = anim.targetNames();
         float[] w = new float[anim.targetCount()];
+        float[] mw = binding == null ? w : new float[binding.modelTargetCount()];
+        List<String> keys = binding == null ? names : modelTargets;
         double[] openWidth = new double[2];
         int frames = performance.frameCount(fps);
         g.writeArrayFieldStart("frames");
@@ -144,9 +164,12 @@ public final class TimelineWriter {
             g.writeFieldName("time");
             g.writeNumber(round(t, 6));
             g.writeObjectFieldStart("weights");
-            for (int i = 0; i < w.length; i++) {
-                g.writeFieldName(names.get(i));
-                g.writeNumber(round(w[i], 4));
+            if (binding != null) {
+                binding.apply(w, mw);
+            }
+            for (int i = 0; i < mw.length; i++) {
+                g.writeFieldName(keys.get(i));
+                g.writeNumber(round(mw[i], 4));
             }
             g.writeEndObject();
             if (mouth != null) {

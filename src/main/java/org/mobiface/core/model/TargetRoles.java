@@ -67,6 +67,10 @@ public final class TargetRoles {
     /** Viseme set of Oculus Lipsync (roles viseme_sil .. viseme_U). */
     public static final String OCULUS15 = "oculus15";
 
+    /** Viseme set of VRM's five vowel presets (roles aa ih ou ee oh; viseme/vrm5.visemes). */
+    public static final String VRM5 = "vrm5";
+
+    private static final List<String> VRM5_ROLES = new ArrayList<>();
     private static final List<String> TABLE1_ROLES = new ArrayList<>();
     private static final List<String> OCULUS_ROLES = new ArrayList<>();
     private static final List<String> EMOTION_ROLES = new ArrayList<>();
@@ -82,6 +86,7 @@ public final class TargetRoles {
                 }) {
             OCULUS_ROLES.add("viseme_" + v);
         }
+        Collections.addAll(VRM5_ROLES, "aa", "ih", "ou", "ee", "oh");
         Collections.addAll(EMOTION_ROLES, "anger", "disgust", "joy", "fear", "surprise", "sadness");
     }
 
@@ -92,6 +97,7 @@ public final class TargetRoles {
     private final Map<String, String> ruleOf;
     private final List<String> missing;
     private final String visemeSet;
+    private final String visemeReason;
     private final String message;
 
     private TargetRoles(
@@ -99,7 +105,9 @@ public final class TargetRoles {
             Map<String, String> ruleOf,
             List<String> missing,
             String visemeSet,
+            String visemeReason,
             String message) {
+        this.visemeReason = visemeReason;
         this.roles = Collections.unmodifiableMap(roles);
         this.ruleOf = Collections.unmodifiableMap(ruleOf);
         this.missing = Collections.unmodifiableList(missing);
@@ -145,9 +153,11 @@ public final class TargetRoles {
                 }
             }
         }
-        String set = visemeSet(roles);
+        String[] choice = visemeSet(roles, ruleOf);
+        String set = choice[0];
         List<String> expected = new ArrayList<>();
-        expected.addAll(OCULUS15.equals(set) ? OCULUS_ROLES : TABLE1_ROLES);
+        expected.addAll(
+                OCULUS15.equals(set) ? OCULUS_ROLES : VRM5.equals(set) ? VRM5_ROLES : TABLE1_ROLES);
         expected.addAll(EMOTION_ROLES);
         expected.add("blink");
         List<String> missing = new ArrayList<>();
@@ -156,7 +166,7 @@ public final class TargetRoles {
                 missing.add(role);
             }
         }
-        return new TargetRoles(roles, ruleOf, missing, set, message(missing, set));
+        return new TargetRoles(roles, ruleOf, missing, set, choice[1], message(missing, set));
     }
 
     /** The lower-cased name after its last '.', so "blendShape1.jawOpen" matches "jawopen". */
@@ -184,13 +194,58 @@ public final class TargetRoles {
         return out;
     }
 
-    private static String visemeSet(Map<String, List<WeightedTarget>> roles) {
+    /**
+     * {set, why}: the viseme set the model can show best. Our Table 1 targets first, then
+     * Oculus/Ready Player Me visemes the model has as targets, then VRM's five vowels, then Oculus
+     * visemes composed from ARKit shapes (arkit.roles).
+     */
+    private static String[] visemeSet(
+            Map<String, List<WeightedTarget>> roles, Map<String, String> ruleOf) {
         int table1 = count(roles, TABLE1_ROLES);
-        int oculus = count(roles, OCULUS_ROLES);
-        if (table1 > 0 && table1 >= oculus) {
-            return TABLE1;
+        int oculus = 0;
+        int composed = 0;
+        for (String r : OCULUS_ROLES) {
+            List<WeightedTarget> w = roles.get(r);
+            if (w == null || w.isEmpty()) {
+                continue;
+            }
+            String where = ruleOf.get(r);
+            if (where.startsWith("vrm.roles:") || where.startsWith("arkit.roles:")) {
+                composed++;
+            } else {
+                oculus++; // oculus.roles, or the user's mapping
+            }
         }
-        return oculus > 0 ? OCULUS15 : null;
+        int vrm = count(roles, VRM5_ROLES);
+        if (table1 > 0 && table1 >= oculus) {
+            return new String[] {
+                TABLE1, "the model has " + table1 + " of Table 1's visemes (viseme1..viseme16)"
+            };
+        }
+        if (oculus > 0) {
+            return new String[] {
+                OCULUS15,
+                "the model has " + oculus + " of the 14 Oculus/Ready Player Me visemes (viseme_*)"
+            };
+        }
+        if (vrm > 0) {
+            return new String[] {
+                VRM5,
+                "the model has "
+                        + vrm
+                        + " of VRM's 5 vowel presets (aa ih ou ee oh); consonants take the"
+                        + " nearest vowel or the closed mouth (viseme/vrm5.visemes)"
+            };
+        }
+        if (composed > 0) {
+            return new String[] {
+                OCULUS15,
+                composed
+                        + " of the 14 Oculus visemes are composed from the model's ARKit blend"
+                        + " shapes (roles/arkit.roles)"
+            };
+        }
+        return new String[] {null, "the model has no viseme targets; the mouth does not move"};
     }
 
     /** Roles of the list resolved to at least one target (the neutral silence does not count). */
@@ -214,7 +269,9 @@ public final class TargetRoles {
         List<String> visemes = new ArrayList<>();
         boolean first = true;
         for (String role : missing) {
-            if (TABLE1_ROLES.contains(role) || OCULUS_ROLES.contains(role)) {
+            if (TABLE1_ROLES.contains(role)
+                    || OCULUS_ROLES.contains(role)
+                    || VRM5_ROLES.contains(role)) {
                 visemes.add(role);
                 continue;
             }
@@ -295,9 +352,28 @@ public final class TargetRoles {
         return ruleOf.get(role);
     }
 
-    /** {@link #TABLE1}, {@link #OCULUS15}, or null if the model has no viseme targets. */
+    /**
+     * {@link #TABLE1}, {@link #OCULUS15}, {@link #VRM5}, or null if the model has no viseme
+     * targets.
+     */
     public String visemeSet() {
         return visemeSet;
+    }
+
+    /**
+     * The builtin viseme set {@code --visemes auto} speaks with on this model: {@code facegen16}
+     * for Table 1 (and for a model without visemes), {@code oculus15}, or {@code vrm5}.
+     */
+    public String autoVisemes() {
+        if (OCULUS15.equals(visemeSet)) {
+            return "oculus15";
+        }
+        return VRM5.equals(visemeSet) ? "vrm5" : "facegen16";
+    }
+
+    /** One line saying why {@link #autoVisemes()} chose its set. */
+    public String autoVisemesReason() {
+        return visemeReason;
     }
 
     /** The expected roles the model lacks, in a fixed order (visemes, emotions, blink). */

@@ -28,7 +28,7 @@ public final class VisemeSets {
 
     private static final List<String> BUILTIN_NAMES =
             Collections.unmodifiableList(
-                    Arrays.asList("facegen16", "mpeg4", "oculus15", "preston-blair"));
+                    Arrays.asList("facegen16", "mpeg4", "oculus15", "preston-blair", "vrm5"));
 
     private VisemeSets() {}
 
