@@ -203,7 +203,11 @@ class RenderCommandTest {
      */
     private static int[] mouthBox() {
         MorphMesh head = DefaultHead.generate();
-        FaceCamera camera = new FaceCamera(head.base().bounds(), 0);
+        return mouthBox(head, new FaceCamera(head.base().bounds(), 0));
+    }
+
+    /** The mouth box of the default head seen through any camera (avatars made from it). */
+    static int[] mouthBox(MorphMesh head, FaceCamera camera) {
         double[] up = project(head, camera, "2.2");
         double[] low = project(head, camera, "2.3");
         double[] left = project(head, camera, "8.3");
@@ -229,7 +233,7 @@ class RenderCommandTest {
     }
 
     /** {teeth, cavity} pixels of the box: bright and grey (luma over 150), or luma under 35. */
-    private static int[] interior(BufferedImage img, int[] box) {
+    static int[] interior(BufferedImage img, int[] box) {
         int teeth = 0;
         int cavity = 0;
         for (int y = box[1]; y < box[3]; y++) {

@@ -1077,7 +1077,7 @@ public final class GltfReader {
                     }
                     if (!b.transform.isIdentity()) {
                         b.transform.vectors(dp);
-                        b.transform.normals(dn);
+                        b.transform.normalDeltas(dn);
                         requireFinite(dp, tptr + "/POSITION");
                         requireFinite(dn, tptr + "/NORMAL");
                     }

@@ -129,4 +129,19 @@ final class Transform {
             n[i + 2] = (float) (it[6] * x + it[7] * y + it[8] * z);
         }
     }
+
+    /**
+     * Normal deltas of morph targets: the inverse transpose as for normals, times the transform's
+     * mean scale, so a delta keeps the size it had against a unit normal. Base normals are
+     * renormalised after {@link #normals}; deltas cannot be, and a quantised mesh's dequantising
+     * scale (gltfpack's 1e-5) would otherwise blow them up by its inverse. Exact for rotations with
+     * uniform scale, an approximation under shear or non-uniform scale.
+     */
+    void normalDeltas(float[] n) {
+        normals(n);
+        double s = Math.cbrt(Math.abs(determinant()));
+        for (int i = 0; i < n.length; i++) {
+            n[i] = (float) (n[i] * s);
+        }
+    }
 }

@@ -110,14 +110,18 @@ class TargetRolesTest {
                                 "Fun",
                                 "Surprised"),
                         null);
-        assertEquals(TargetRoles.OCULUS15, v0.visemeSet());
-        assertEquals(0, v0.ingredients("viseme_aa").get(0).target());
+        // VRM's own five vowels (vrm5), not Oculus visemes composed of them.
+        assertEquals(TargetRoles.VRM5, v0.visemeSet());
+        assertEquals("vrm5", v0.autoVisemes());
+        assertTrue(v0.autoVisemesReason().contains("5 of VRM's 5 vowel presets"));
+        assertEquals(0, v0.ingredients("aa").get(0).target());
+        assertEquals(0, v0.ingredients("viseme_aa").get(0).target(), "for --visemes oculus15");
         assertEquals(8, v0.ingredients("joy").get(0).target(), "Joy before Fun");
         assertEquals(9, v0.ingredients("anger").get(0).target());
         assertEquals(10, v0.ingredients("sadness").get(0).target());
         assertEquals(5, v0.ingredients("blink").get(0).target());
         assertEquals(6, v0.ingredients("blinkLeft").get(0).target());
-        assertTrue(v0.missingRoles().containsAll(List.of("fear", "disgust", "viseme_PP")));
+        assertEquals(List.of("disgust", "fear"), v0.missingRoles());
         assertTrue(!v0.missingRoles().contains("viseme_sil"), "silence is the neutral face");
         TargetRoles v1 =
                 TargetRoles.resolve(
@@ -136,6 +140,8 @@ class TargetRolesTest {
                                 "relaxed",
                                 "surprised"),
                         null);
+        assertEquals(TargetRoles.VRM5, v1.visemeSet());
+        assertEquals(2, v1.ingredients("ou").get(0).target());
         assertEquals(2, v1.ingredients("viseme_U").get(0).target());
         assertEquals(8, v1.ingredients("joy").get(0).target());
         assertEquals(10, v1.ingredients("sadness").get(0).target());

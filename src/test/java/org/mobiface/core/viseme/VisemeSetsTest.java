@@ -120,7 +120,7 @@ class VisemeSetsTest {
     @Test
     void builtinNamesAndDefault() {
         assertEquals(
-                Arrays.asList("facegen16", "mpeg4", "oculus15", "preston-blair"),
+                Arrays.asList("facegen16", "mpeg4", "oculus15", "preston-blair", "vrm5"),
                 VisemeSets.builtinNames());
         assertEquals("facegen16", VisemeSets.DEFAULT);
         for (String name : VisemeSets.builtinNames()) {
@@ -141,7 +141,7 @@ class VisemeSetsTest {
                 assertThrows(InvalidInputException.class, () -> VisemeSets.builtin("oculus"));
         assertEquals("--visemes", e.field());
         assertEquals(
-                "oculus: --visemes: expected one of facegen16, mpeg4, oculus15, preston-blair",
+                "oculus: --visemes: expected one of facegen16, mpeg4, oculus15, preston-blair, vrm5",
                 e.getMessage());
     }
 

@@ -41,12 +41,12 @@ import org.mobiface.export.ImageTextures;
  *   <li>{@code arkit}: ARKit blend shapes only (jawOpen, mouthFunnel, ...), composed from the
  *       head's visemes and split left/right; no skin: framing follows the face targets;
  *   <li>{@code vrm0}: a VRoid-like VRM 0.x: {@code Fcl_*} targets, blend-shape groups A I U E O,
- *       humanoid head bone {@code J_Bip_C_Head}, a body;
+ *       humanoid head bone {@code J_Bip_C_Head}, a body, unlit eyes;
  *   <li>{@code vrm1}: the same as VRM 1.0 ({@code VRMC_vrm} expressions aa ih ou ee oh, ...).
  * </ul>
  *
  * Each is written as {@code NAME.glb}; {@link #pack} adds {@code NAME-q.glb} (gltfpack default
- * quantisation), {@code NAME-c.glb} (plus meshopt compression) and {@code oculus-webp.glb}.
+ * quantisation), {@code NAME-c.glb} (plus meshopt compression) and {@code vrm1-webp-*.glb}.
  * Deterministic; run {@code main(dir)} to make them by hand.
  */
 public final class AvatarFixtures {
@@ -407,7 +407,10 @@ public final class AvatarFixtures {
                     }
                     pbr.putObject("baseColorTexture").put("index", ii);
                 }
-                if (naming.startsWith("vrm") && m.name().equals("skin")) {
+                // VRoid's eyes are unlit. Not the skin: gltfpack drops the normals of unlit
+                // materials and then welds vertices that differed only by normal, which would
+                // weld the closed lips together (seen with gltfpack 1.3.0).
+                if (naming.startsWith("vrm") && m.name().equals("eye")) {
                     o.putObject("extensions").putObject("KHR_materials_unlit");
                     root.withArray("extensionsUsed").add("KHR_materials_unlit");
                 }
