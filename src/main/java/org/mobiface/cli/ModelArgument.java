@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.RoleMapping;
+import org.mobiface.core.rig.RoleMapping;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 

@@ -10,8 +10,8 @@ import java.util.List;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.core.model.RoleMapping;
-import org.mobiface.core.model.TargetRoles;
+import org.mobiface.core.rig.RoleMapping;
+import org.mobiface.core.rig.TargetRoles;
 import picocli.CommandLine.Option;
 
 /**

@@ -5,7 +5,7 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.BlendMode;
 import org.mobiface.core.anim.InterpolationMode;
-import org.mobiface.core.model.TargetRoles;
+import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Synthesizer;
 import org.mobiface.core.speech.Utterance;

@@ -13,10 +13,10 @@ import java.nio.charset.StandardCharsets;
 import java.util.List;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.rig.TargetBinding;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
-import org.mobiface.emulator.TargetBinding;
 
 /**
  * Writes a {@link Performance} as the documented timeline formats: mobiface's JSON (DESIGN.md

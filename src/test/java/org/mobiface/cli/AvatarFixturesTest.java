@@ -25,7 +25,7 @@ import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.model.DefaultHead;
-import org.mobiface.core.model.TargetRoles;
+import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.export.ModelFiles;
 import org.mobiface.export.gltf.AvatarFixtures;
