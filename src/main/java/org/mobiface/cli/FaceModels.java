@@ -15,7 +15,6 @@ import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.model.DefaultHead;
 import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.export.ModelFiles;
 
 /**
@@ -157,12 +156,12 @@ final class FaceModels {
     }
 
     /**
-     * The camera for a model: null for the default head (the renderers frame it whole, as the paper
-     * shows it), else framed on its head ({@link HeadBounds}: the head joint of a skinned avatar,
-     * else the region its face targets move), so a full-body avatar shows its face.
+     * What the camera frames on a model: null for the default head (the renderers frame it whole,
+     * as the paper shows it), else its head ({@link HeadBounds}: the head joint of a skinned
+     * avatar, else the region its face targets move), so a full-body avatar shows its face.
      */
-    static FaceCamera camera(String model, MorphMesh m) {
-        return isDefault(model) ? null : new FaceCamera(HeadBounds.of(m), 0);
+    static float[] framing(String model, MorphMesh m) {
+        return isDefault(model) ? null : HeadBounds.of(m);
     }
 
     /** The project's folder (the launcher sets mobiface.home), for assets/. */

@@ -17,7 +17,6 @@ import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
-import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlUnavailableException;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -165,9 +164,9 @@ final class RenderCommand implements Callable<Integer> {
             if (glInfo) {
                 System.err.println("mobiface: GL: " + renderer.glInfo());
             }
-            FaceCamera camera = FaceModels.camera(models.model, model);
-            if (camera != null) {
-                renderer.setCamera(camera);
+            float[] framing = FaceModels.framing(models.model, model);
+            if (framing != null) {
+                renderer.frameOn(framing);
             }
             float[] modelWeights = new float[rig.targetCount()];
             BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);

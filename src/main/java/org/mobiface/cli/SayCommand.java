@@ -180,7 +180,7 @@ final class SayCommand implements Callable<Integer> {
                             head,
                             this::printGlInfo,
                             this::warn);
-            session.bindWith(mapping, m -> FaceModels.camera(modelOptions.model, m));
+            session.bindWith(mapping, m -> FaceModels.framing(modelOptions.model, m));
             try {
                 summary = session.run();
             } catch (GlUnavailableException e) {

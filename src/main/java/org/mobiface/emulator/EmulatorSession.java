@@ -15,7 +15,6 @@ import org.mobiface.core.app.RiggedScene;
 import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.rig.RoleMapping;
-import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -89,7 +88,7 @@ public final class EmulatorSession {
     // Render thread only.
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
-    private Function<MorphMesh, FaceCamera> framing;
+    private Function<MorphMesh, float[]> framing;
     private boolean wireframe;
     private int triangles;
     private final BufferedImage[] images = new BufferedImage[3];
@@ -134,11 +133,11 @@ public final class EmulatorSession {
     }
 
     /**
-     * How the model's targets play the animation's roles (the user's {@code --roles} file) and how
-     * each level is framed (null: the renderer's own camera on the whole model). Call before {@link
+     * How the model's targets play the animation's roles (the user's {@code --roles} file) and the
+     * region each level is framed on (null, or a null result: the whole model). Call before {@link
      * #run}.
      */
-    public void bindWith(RoleMapping roles, Function<MorphMesh, FaceCamera> framing) {
+    public void bindWith(RoleMapping roles, Function<MorphMesh, float[]> framing) {
         scene.bindWith(roles);
         this.framing = framing;
     }
@@ -288,8 +287,9 @@ public final class EmulatorSession {
         }
         renderer = next;
         renderer.setWireframe(wireframe);
-        if (framing != null) {
-            renderer.setCamera(framing.apply(model));
+        float[] region = framing == null ? null : framing.apply(model);
+        if (region != null) {
+            renderer.frameOn(region);
         }
         triangles = model.base().triangleCount();
     }

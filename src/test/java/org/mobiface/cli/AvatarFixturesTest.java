@@ -270,7 +270,7 @@ class AvatarFixturesTest {
                             "-q");
             assertEquals(0, r.exitCode, name + ": " + r.stderr);
             MorphMesh m = read(name, new ArrayList<>());
-            FaceCamera camera = FaceModels.camera(name, m);
+            FaceCamera camera = new FaceCamera(FaceModels.framing(name, m), 0);
             // The head: the default head's bounds, which every fixture keeps in place.
             float[] hb = head.base().bounds();
             double top = Double.MAX_VALUE, bottom = -Double.MAX_VALUE;

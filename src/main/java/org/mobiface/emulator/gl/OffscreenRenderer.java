@@ -271,6 +271,14 @@ public final class OffscreenRenderer implements AutoCloseable {
         renderer.setCamera(camera);
     }
 
+    /**
+     * Frames the next frames on a region of the model, frontally: {minX, minY, minZ, maxX, maxY,
+     * maxZ}, e.g. {@code HeadBounds.of(model)} for an avatar's head.
+     */
+    public void frameOn(float[] bounds) {
+        renderer.setCamera(new FaceCamera(bounds, 0));
+    }
+
     /** Renders the pose into a new opaque ARGB image. */
     public BufferedImage render(float[] weights) {
         BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);

@@ -111,7 +111,9 @@ class GltfReaderTest {
         assertEquals(names(m).indexOf("Joy"), r.ingredients("joy").get(0).target());
         assertEquals(names(m).indexOf("Sorrow"), r.ingredients("sadness").get(0).target());
         assertEquals(names(m).indexOf("A"), r.ingredients("viseme_aa").get(0).target());
-        assertTrue(r.missingRoles().containsAll(List.of("fear", "disgust", "viseme_PP")));
+        assertEquals(names(m).indexOf("A"), r.ingredients("aa").get(0).target());
+        assertEquals(TargetRoles.VRM5, r.visemeSet(), "VRM's own vowels");
+        assertTrue(r.missingRoles().containsAll(List.of("fear", "disgust")));
         assertTrue(r.message().contains("no fear target"), r.message());
     }
 
@@ -132,7 +134,11 @@ class GltfReaderTest {
         ObjectNode root = (ObjectNode) JSON.readTree(Files.readAllBytes(fixture("arkit.gltf")));
         ObjectNode node = at(root, "nodes", 0);
         node.put("skin", 0).putArray("translation").add(5).add(5).add(5);
-        root.putArray("skins").addObject().putArray("joints").add(0);
+        // A joint of its own at the origin, in the scene: the bind pose is the vertices as stored.
+        int joint = root.withArray("nodes").size();
+        root.withArray("nodes").addObject().put("name", "Head");
+        ((ArrayNode) root.withArray("scenes").get(0).withArray("nodes")).add(joint);
+        root.putArray("skins").addObject().putArray("joints").add(joint);
         root.putArray("animations").addObject().put("name", "idle");
         MorphMesh m =
                 GltfReader.read(
@@ -143,6 +149,48 @@ class GltfReaderTest {
                         new ArrayList<>());
         assertEquals(
                 1f, m.base().positions()[3], 0f, "the skinned node's transform is not applied");
+        // gltfpack's way: the joint moved by t and its inverse bind matrix undoing t and
+        // scaling by 2 (the dequantisation): world(joint) * inverseBind = scale 2.
+        ObjectNode j = at(root, "nodes", joint);
+        j.putArray("translation").add(0).add(3).add(0);
+        float[] ibm = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, -3, 0, 1};
+        ((ObjectNode) root.withArray("skins").get(0))
+                .put("inverseBindMatrices", addFloats(root, ibm, "MAT4"));
+        m =
+                GltfReader.read(
+                        JSON.writeValueAsBytes(root),
+                        "skinned.gltf",
+                        null,
+                        ImageTextures.INSTANCE,
+                        new ArrayList<>());
+        assertEquals(2f, m.base().positions()[3], 1e-6f, "the bind pose dequantises");
+    }
+
+    /** Appends floats as a new buffer (data: URI), view and accessor; returns the accessor. */
+    private static int addFloats(ObjectNode root, float[] f, String type) {
+        java.nio.ByteBuffer bb =
+                java.nio.ByteBuffer.allocate(4 * f.length).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        for (float x : f) {
+            bb.putFloat(x);
+        }
+        ArrayNode buffers = root.withArray("buffers");
+        buffers.addObject()
+                .put("byteLength", 4 * f.length)
+                .put(
+                        "uri",
+                        "data:application/octet-stream;base64,"
+                                + java.util.Base64.getEncoder().encodeToString(bb.array()));
+        ArrayNode views = root.withArray("bufferViews");
+        views.addObject().put("buffer", buffers.size() - 1).put("byteLength", 4 * f.length);
+        ArrayNode accessors = root.withArray("accessors");
+        int comps = type.equals("MAT4") ? 16 : Integer.parseInt(type.substring(3));
+        accessors
+                .addObject()
+                .put("bufferView", views.size() - 1)
+                .put("componentType", 5126)
+                .put("count", f.length / comps)
+                .put("type", type);
+        return accessors.size() - 1;
     }
 
     @Test
