@@ -147,6 +147,9 @@ class AvatarFixturesTest {
             int[] match = nearest(src, q, 2 * step, false);
             for (MorphTarget st : src.targets()) {
                 MorphTarget qt = q.target(st.name());
+                if (qt == null && naming.startsWith("vrm") && !st.name().startsWith("Fcl_")) {
+                    continue; // a VRM expression: gltfpack drops the VRM extension that made it
+                }
                 assertNotNull(qt, naming + ": " + st.name());
                 float[] sd = dense(st, src.base().vertexCount());
                 float[] qd = dense(qt, q.base().vertexCount());
