@@ -1,12 +1,11 @@
 package org.mobiface.cli;
 
 import java.io.IOException;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.rig.RoleMapping;
-import picocli.CommandLine.Option;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 
 /** The optional MODEL argument of the model commands, read with its warnings printed. */
@@ -17,16 +16,10 @@ final class ModelArgument {
             description = "OBJ set folder, .gltf, .glb or .mfm file (default: the default head).")
     String model;
 
-    @Option(
-            names = "--roles",
-            paramLabel = "FILE",
-            description =
-                    "Role mapping file (role = target * weight + ...; docs/model-formats.md), tried"
-                            + " before the built-in tables.")
-    Path roles;
+    @Mixin RolesOption roles;
 
     RoleMapping mapping() throws IOException {
-        return ModelOptions.read(roles);
+        return roles.mapping();
     }
 
     boolean isDefault() {

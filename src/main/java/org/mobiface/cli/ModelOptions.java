@@ -1,17 +1,13 @@
 package org.mobiface.cli;
 
 import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.core.rig.TargetRoles;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -29,28 +25,11 @@ final class ModelOptions {
                             + " default head).")
     String model;
 
-    @Option(
-            names = "--roles",
-            paramLabel = "FILE",
-            description =
-                    "Role mapping file (role = target * weight + ...; docs/model-formats.md), tried"
-                            + " before the built-in tables.")
-    Path roles;
+    @Mixin RolesOption roles;
 
     /** The user's mapping, or null without {@code --roles}. */
     RoleMapping mapping() throws IOException {
-        return read(roles);
-    }
-
-    static RoleMapping read(Path roles) throws IOException {
-        if (roles == null) {
-            return null;
-        }
-        try (InputStream in = Files.newInputStream(roles)) {
-            return RoleMapping.read(roles.toString(), in);
-        } catch (NoSuchFileException e) {
-            throw InvalidInputException.inField("command line", "--roles", "no such file " + roles);
-        }
+        return roles.mapping();
     }
 
     /** The roles of a model's targets under a mapping (null: the built-in tables only). */

@@ -256,7 +256,7 @@ class AvatarFixturesTest {
         StringBuilder report = new StringBuilder();
         for (String name :
                 new String[] {"ours-c", "oculus-c", "arkit-c", "vrm0-c", "vrm1-c", "vrm1-webp-c"}) {
-            Path frames = dir.resolve(name + "-frames");
+            Path frames = Paths.get("target", "avatar-frames", name).toAbsolutePath();
             CliProcess r =
                     CliProcess.run(
                             dir,

@@ -78,29 +78,43 @@ final class IndexCodec {
 
         /** An explicitly coded index: a zigzag varint delta from {@code last}. */
         int index() {
-            int v = varint(s, pos, end, "triangle data runs into the code table");
-            pos = varintEnd;
+            long r = varint(s, pos, end, "triangle data runs into the code table");
+            int v = (int) r;
+            pos = (int) (r >>> 32);
             last += (v & 1) != 0 ? ~(v >>> 1) : (v >>> 1);
             return last;
         }
+    }
 
-        // The end of the varint just read (one field instead of a returned pair).
-        private int varintEnd;
-
-        private int varint(MeshoptStream s, int at, int limit, String past) {
-            int v = 0;
-            for (int k = 0; k < 5; k++) {
-                if (at >= limit) {
-                    throw s.at(at - start, past);
-                }
-                int b = d[at++] & 0xFF;
-                v |= (b & 0x7F) << (7 * k);
-                if (b < 0x80) {
-                    varintEnd = at;
-                    return v;
-                }
+    /**
+     * An unsigned LEB128 value of at most 5 bytes starting at {@code at}, read before {@code
+     * limit}: the value in the low 32 bits, the position after it in the high 32.
+     */
+    private static long varint(MeshoptStream s, int at, int limit, String past) {
+        byte[] d = s.data;
+        int v = 0;
+        for (int k = 0; k < 5; k++) {
+            if (at >= limit) {
+                throw s.at(at - s.offset, past);
             }
-            throw s.at(at - start - 5, "varint longer than 5 bytes");
+            int b = d[at++] & 0xFF;
+            v |= (b & 0x7F) << (7 * k);
+            if (b < 0x80) {
+                return (v & 0xFFFFFFFFL) | ((long) at << 32);
+            }
+        }
+        throw s.at(at - s.offset - 5, "varint longer than 5 bytes");
+    }
+
+    /** Checks the stream is at least {@code min} bytes and starts with {@code header}. */
+    private static void start(
+            MeshoptStream s, int min, String tooShortFor, int header, String mode) {
+        if (s.length < min) {
+            throw s.whole(s.length + " bytes is too short for " + tooShortFor);
+        }
+        int h = s.data[s.offset] & 0xFF;
+        if (h != header) {
+            throw s.at(0, String.format("header 0x%02x, expected 0x%02x (%s)", h, header, mode));
         }
     }
 
@@ -113,19 +127,14 @@ final class IndexCodec {
             throw s.whole(count + " indices are no whole number of triangles");
         }
         int triangles = count / 3;
+        start(
+                s,
+                1 + triangles + 16,
+                triangles + " triangles (header, a code byte each and a 16-byte table)",
+                TRIANGLES_HEADER,
+                "triangles");
         int start = s.offset;
-        if (s.length < 1 + triangles + 16) {
-            throw s.whole(
-                    s.length
-                            + " bytes is too short for "
-                            + triangles
-                            + " triangles (header, a code byte each and a 16-byte table)");
-        }
         byte[] d = s.data;
-        int header = d[start] & 0xFF;
-        if (header != TRIANGLES_HEADER) {
-            throw s.at(0, String.format("header 0x%02x, expected 0xe1 (triangles)", header));
-        }
         int aux = start + s.length - 16;
         if (d[aux + 14] != 0 || d[aux + 15] != 0) {
             throw s.at(aux + 14 - start, "the code table's last two bytes must be 0");
@@ -216,40 +225,22 @@ final class IndexCodec {
 
     /** Decodes {@code count} indices of any topology (mode 2) into {@code out}. */
     static void decodeSequence(byte[] out, int count, int indexSize, MeshoptStream s) {
+        start(
+                s,
+                1 + count + 4,
+                count + " indices (header, at least a byte each and 4 tail bytes)",
+                SEQUENCE_HEADER,
+                "indices");
         int start = s.offset;
-        if (s.length < 1 + count + 4) {
-            throw s.whole(
-                    s.length
-                            + " bytes is too short for "
-                            + count
-                            + " indices (header, at least a byte each and 4 tail bytes)");
-        }
-        byte[] d = s.data;
-        int header = d[start] & 0xFF;
-        if (header != SEQUENCE_HEADER) {
-            throw s.at(0, String.format("header 0x%02x, expected 0xd1 (indices)", header));
-        }
         int end = start + s.length - 4;
         long limit = indexSize == 2 ? 0xFFFFL : 0xFFFFFFFFL;
         int last0 = 0, last1 = 0;
         int pos = start + 1;
         for (int i = 0; i < count; i++) {
             int at = pos;
-            int v = 0;
-            int k = 0;
-            while (true) {
-                if (pos >= end) {
-                    throw s.at(pos - start, "index data runs into the tail");
-                }
-                if (k == 5) {
-                    throw s.at(at - start, "varint longer than 5 bytes");
-                }
-                int b = d[pos++] & 0xFF;
-                v |= (b & 0x7F) << (7 * k++);
-                if (b < 0x80) {
-                    break;
-                }
-            }
+            long r = varint(s, pos, end, "index data runs into the tail");
+            int v = (int) r;
+            pos = (int) (r >>> 32);
             int delta = (v & 2) != 0 ? ~(v >>> 2) : (v >>> 2);
             int x;
             if ((v & 1) == 0) {

@@ -38,13 +38,7 @@ final class VrmTargets {
         for (VrmExpressions.Expression x : vrm.expressions) {
             if (names.contains(x.name)) {
                 if (!(x.binds.size() == 1 && x.binds.get(0).weight == 1f)) {
-                    warnings.add(
-                            source
-                                    + ": "
-                                    + x.ptr
-                                    + ": VRM expression "
-                                    + GltfReader.clip(x.name)
-                                    + " has the name of a morph target; the target is used");
+                    warn(warnings, source, x, "has the name of a morph target; the target is used");
                 }
                 continue;
             }
@@ -74,18 +68,18 @@ final class VrmTargets {
             }
             if (!any) {
                 if (!x.binds.isEmpty()) {
-                    warnings.add(
-                            source
-                                    + ": "
-                                    + x.ptr
-                                    + ": VRM expression "
-                                    + GltfReader.clip(x.name)
-                                    + " binds no morph target of the scene; left out");
+                    warn(warnings, source, x, "binds no morph target of the scene; left out");
                 }
                 continue;
             }
             out.add(SparseTargets.fromDeltas(x.name, vertexCount, dp, dn, eps));
             names.add(x.name);
         }
+    }
+
+    private static void warn(
+            List<String> warnings, String source, VrmExpressions.Expression x, String what) {
+        warnings.add(
+                source + ": " + x.ptr + ": VRM expression " + GltfReader.clip(x.name) + " " + what);
     }
 }
