@@ -112,27 +112,50 @@ final class VertexCodec {
                 }
                 System.arraycopy(d, pos, out, 0, 16);
                 return pos + 16;
-            default:
-                {
-                    int bits = mode == 1 ? 2 : 4; // header bits 1: 2-bit deltas, 2: 4-bit deltas
-                    int packed = bits << 1; // 4 or 8 bytes hold the 16 deltas
-                    if (pos + packed > end) {
-                        throw s.at(pos - start, bits + "-bit deltas run into the tail");
+            case 1:
+                { // 2-bit deltas, four to a byte, the first in the high bits; 3 escapes
+                    if (pos + 4 > end) {
+                        throw s.at(pos - start, "2-bit deltas run into the tail");
                     }
-                    int sentinel = (1 << bits) - 1;
-                    int perByte = 8 / bits;
-                    int extra = pos + packed;
-                    for (int i = 0; i < 16; i++) {
-                        int b = d[pos + i / perByte] & 0xFF;
-                        int shift = 8 - bits * (1 + i % perByte); // first delta in the high bits
-                        int v = (b >>> shift) & sentinel;
-                        if (v == sentinel) {
+                    int extra = pos + 4;
+                    for (int i = 0; i < 16; i += 4) {
+                        int b = d[pos + (i >>> 2)] & 0xFF;
+                        for (int shift = 6, k = i; shift >= 0; shift -= 2, k++) {
+                            int v = (b >>> shift) & 3;
+                            if (v == 3) {
+                                if (extra >= end) {
+                                    throw s.at(extra - start, "escaped delta runs into the tail");
+                                }
+                                v = d[extra++] & 0xFF;
+                            }
+                            out[k] = (byte) v;
+                        }
+                    }
+                    return extra;
+                }
+            default:
+                { // 4-bit deltas, two to a byte, the first in the high nibble; 15 escapes
+                    if (pos + 8 > end) {
+                        throw s.at(pos - start, "4-bit deltas run into the tail");
+                    }
+                    int extra = pos + 8;
+                    for (int i = 0; i < 16; i += 2) {
+                        int b = d[pos + (i >>> 1)] & 0xFF;
+                        int hi = b >>> 4, lo = b & 15;
+                        if (hi == 15) {
                             if (extra >= end) {
                                 throw s.at(extra - start, "escaped delta runs into the tail");
                             }
-                            v = d[extra++] & 0xFF;
+                            hi = d[extra++] & 0xFF;
                         }
-                        out[i] = (byte) v;
+                        if (lo == 15) {
+                            if (extra >= end) {
+                                throw s.at(extra - start, "escaped delta runs into the tail");
+                            }
+                            lo = d[extra++] & 0xFF;
+                        }
+                        out[i] = (byte) hi;
+                        out[i + 1] = (byte) lo;
                     }
                     return extra;
                 }
