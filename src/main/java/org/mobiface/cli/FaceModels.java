@@ -10,10 +10,10 @@ import java.util.Map;
 import java.util.TreeMap;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.app.LevelChoice;
+import org.mobiface.core.head.DefaultHead;
+import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
-import org.mobiface.core.model.HeadLevels;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.export.ModelFiles;
 
@@ -129,7 +129,7 @@ final class FaceModels {
         if (m != null) {
             return m;
         }
-        Path file = home().resolve("assets").resolve(levelFile(triangles));
+        Path file = Main.home().resolve("assets").resolve(levelFile(triangles));
         if (Files.isRegularFile(file)) {
             m = ModelFiles.read(file, warnings);
         } else {
@@ -162,11 +162,5 @@ final class FaceModels {
      */
     static float[] framing(String model, MorphMesh m) {
         return isDefault(model) ? null : HeadBounds.of(m);
-    }
-
-    /** The project's folder (the launcher sets mobiface.home), for assets/. */
-    static Path home() {
-        String h = System.getProperty("mobiface.home");
-        return Paths.get(h == null ? "." : h);
     }
 }

@@ -2,9 +2,9 @@ package org.mobiface.export.gltf;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
+import org.mobiface.core.format.ModelLimits;
 import org.mobiface.core.meshopt.MeshoptDecoder;
 import org.mobiface.core.meshopt.MeshoptStream;
-import org.mobiface.core.model.ModelLimits;
 
 /**
  * {@code EXT_meshopt_compression} on buffer views: checks the extension object against its parent

@@ -5,7 +5,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.core.model.SparseTargets;
 
 /**
  * Turns VRM expressions into morph targets of the model: each is the weighted sum of the targets it
@@ -72,7 +71,7 @@ final class VrmTargets {
                 }
                 continue;
             }
-            out.add(SparseTargets.fromDeltas(x.name, vertexCount, dp, dn, eps));
+            out.add(MorphTarget.fromDeltas(x.name, vertexCount, dp, dn, eps));
             names.add(x.name);
         }
     }

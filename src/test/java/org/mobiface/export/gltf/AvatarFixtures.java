@@ -18,6 +18,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeSet;
 import java.util.concurrent.TimeUnit;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.FeaturePoint;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.Mesh;
@@ -25,7 +26,6 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
-import org.mobiface.core.model.DefaultHead;
 import org.mobiface.export.ImageTextures;
 
 /**
