@@ -22,6 +22,7 @@
     <archunit.version>1.4.1</archunit.version>
     <jmh.version>1.37</jmh.version>
     <lwjgl.version>3.4.3</lwjgl.version>
+    <skipTests>false</skipTests>
     <!-- Natives of the platform the build runs on; the launcher and CI are linux-amd64. -->
     <jogl.natives>natives-linux-amd64</jogl.natives>
   </properties>
@@ -159,6 +160,21 @@
       <resource>
         <directory>emulator</directory>
         <targetPath>emulator</targetPath>
+      </resource>
+      <!-- The web player's three.js: the pinned npm package (tools/web/package-lock.json),
+           installed by the npm-install profile below, never fetched at run time. -->
+      <resource>
+        <directory>tools/web/node_modules/three</directory>
+        <targetPath>org/mobiface/export/web/three</targetPath>
+        <includes>
+          <include>LICENSE</include>
+          <include>package.json</include>
+          <include>build/three.module.js</include>
+          <include>build/three.core.js</include>
+          <include>examples/jsm/loaders/GLTFLoader.js</include>
+          <include>examples/jsm/utils/BufferGeometryUtils.js</include>
+          <include>examples/jsm/utils/SkeletonUtils.js</include>
+        </includes>
       </resource>
     </resources>
     <plugins>
@@ -343,6 +359,76 @@
           </execution>
         </executions>
       </plugin>
+      <!-- The Android app (android/pom.xml), a second host of the core: built to target/mobiface.apk,
+           its host code tested under Robolectric and the APK checked with the Android tools, in
+           this build's verify phase (it needs the jars package made). Its own Maven build, because
+           Robolectric's and the Android stubs' class path must not meet the desktop tests'. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.5.0</version>
+        <executions>
+          <execution>
+            <id>android</id>
+            <phase>verify</phase>
+            <goals>
+              <goal>exec</goal>
+            </goals>
+            <configuration>
+              <skip>${skipTests}</skip>
+              <executable>${maven.home}/bin/mvn</executable>
+              <arguments>
+                <argument>-B</argument>
+                <argument>-f</argument>
+                <argument>${project.basedir}/android/pom.xml</argument>
+                <argument>verify</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- npm packages from the lock file (three.js for the web player; gltf-validator and
+         playwright-core for the tests), installed once: the profile is active while
+         tools/web/node_modules is missing. Needs node and npm (.ci/packages.txt). -->
+    <profile>
+      <id>npm-install</id>
+      <activation>
+        <file>
+          <missing>${basedir}/tools/web/node_modules/.package-lock.json</missing>
+        </file>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.5.0</version>
+            <executions>
+              <execution>
+                <id>npm-ci</id>
+                <phase>generate-resources</phase>
+                <goals>
+                  <goal>exec</goal>
+                </goals>
+                <configuration>
+                  <executable>npm</executable>
+                  <workingDirectory>${basedir}/tools/web</workingDirectory>
+                  <arguments>
+                    <argument>ci</argument>
+                    <argument>--no-audit</argument>
+                    <argument>--no-fund</argument>
+                    <argument>--ignore-scripts</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

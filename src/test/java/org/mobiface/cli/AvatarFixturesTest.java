@@ -25,8 +25,8 @@ import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
+import org.mobiface.core.render.FaceCamera;
 import org.mobiface.core.rig.TargetRoles;
-import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.export.ModelFiles;
 import org.mobiface.export.gltf.AvatarFixtures;
 
