@@ -181,6 +181,14 @@ final class SayCommand implements Callable<Integer> {
                             this::printGlInfo,
                             this::warn);
             session.bindWith(mapping, m -> FaceModels.framing(modelOptions.model, m));
+            // Progress for whoever watches the window come up (a script taking a screenshot).
+            session.whenFirstFrameShown(
+                    () -> {
+                        if (!quiet) {
+                            err.println("mobiface: say: first frame shown");
+                            err.flush();
+                        }
+                    });
             try {
                 summary = session.run();
             } catch (GlUnavailableException e) {
