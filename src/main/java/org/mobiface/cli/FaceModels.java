@@ -12,6 +12,7 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.app.LevelChoice;
 import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.head.HeadLevels;
+import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.export.ModelFiles;
@@ -152,5 +153,14 @@ final class FaceModels {
         MorphMesh chosenMesh() {
             return meshes.get(chosen);
         }
+    }
+
+    /**
+     * What the camera frames on a model: null for the default head (the renderers frame it whole,
+     * as the paper shows it), else its head ({@link HeadBounds}: the head joint of a skinned
+     * avatar, else the region its face targets move), so a full-body avatar shows its face.
+     */
+    static float[] framing(String model, MorphMesh m) {
+        return isDefault(model) ? null : HeadBounds.of(m);
     }
 }

@@ -12,6 +12,9 @@ import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.rig.RiggedAnimation;
+import org.mobiface.core.rig.RoleMapping;
+import org.mobiface.core.rig.TargetRoles;
+import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.GlApi;
@@ -113,8 +116,10 @@ final class RenderCommand implements Callable<Integer> {
         DeviceProfile profile = deviceOptions.profile();
         GlApi api = deviceOptions.glApi(profile);
         List<String> warnings = new ArrayList<>();
-        MorphMesh model =
-                FaceModels.load(deviceOptions.model, profile, deviceOptions.lod, warnings);
+        ModelOptions models = deviceOptions.models;
+        MorphMesh model = FaceModels.load(models.model, profile, deviceOptions.lod, warnings);
+        RoleMapping mapping = models.mapping();
+        TargetRoles roles = ModelOptions.roles(model, mapping);
         Utterance utterance =
                 Speaking.utterance(
                                 scriptArgument,
@@ -127,8 +132,8 @@ final class RenderCommand implements Callable<Integer> {
                                 })
                         .utterance;
         Performance performance =
-                Performance.of(utterance, speech.visemeSet(), speech.animationOptions());
-        RiggedAnimation rig = new RiggedAnimation(performance.animation(), model);
+                Performance.of(utterance, speech.visemeSet(roles), speech.animationOptions());
+        RiggedAnimation rig = new RiggedAnimation(performance.animation(), model, mapping);
         String missing = rig.warning("the face model");
         if (missing != null) {
             warnings.add(missing);
@@ -180,6 +185,10 @@ final class RenderCommand implements Callable<Integer> {
                 for (String line : renderer.glInfo().lines()) {
                     System.err.println("mobiface: render: " + line);
                 }
+            }
+            float[] framing = FaceModels.framing(models.model, model);
+            if (framing != null) {
+                renderer.frameOn(framing);
             }
             float[] modelWeights = new float[rig.targetCount()];
             BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);

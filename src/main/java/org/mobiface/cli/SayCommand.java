@@ -11,6 +11,7 @@ import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.app.SpokenLines;
 import org.mobiface.core.app.TalkingHeadMidlet;
+import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Synthesizer;
 import org.mobiface.core.speech.Utterance;
@@ -134,7 +135,6 @@ final class SayCommand implements Callable<Integer> {
             }
             first = ScriptInput.read(scriptArgument.script, speech.text);
         }
-        VisemeSet set = speech.visemeSet();
         AnimationOptions options = speech.animationOptions();
         if (!EmulatorWindow.displayAvailable()) {
             // Before anything loads GL: JOGL's failing initialisation prints stack traces itself.
@@ -146,9 +146,12 @@ final class SayCommand implements Callable<Integer> {
             return Main.EXIT_BAD_INPUT;
         }
         List<String> warnings = new ArrayList<>();
+        ModelOptions modelOptions = deviceOptions.models;
         FaceModels.Levels levels =
-                models.load(deviceOptions.model, profile, deviceOptions.lod, warnings);
+                models.load(modelOptions.model, profile, deviceOptions.lod, warnings);
         warnings.forEach(this::warn);
+        RoleMapping mapping = modelOptions.mapping();
+        VisemeSet set = speech.visemeSet(ModelOptions.roles(levels.chosenMesh(), mapping));
 
         TalkingHeadMidlet head =
                 new TalkingHeadMidlet(set, options, SpeechPlayer.speakerOrWallClock(this::warn));
@@ -190,6 +193,7 @@ final class SayCommand implements Callable<Integer> {
                             head,
                             this::printGlInfo,
                             this::warn);
+            session.bindWith(mapping, m -> FaceModels.framing(modelOptions.model, m));
             // Progress for whoever watches the window come up (a script taking a screenshot).
             session.whenFirstFrameShown(
                     () -> {

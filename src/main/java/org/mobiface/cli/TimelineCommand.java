@@ -7,10 +7,18 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.mesh.MorphTarget;
+import org.mobiface.core.rig.RoleMapping;
+import org.mobiface.core.rig.TargetBinding;
+import org.mobiface.core.rig.TargetRoles;
+import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
@@ -62,6 +70,8 @@ import picocli.CommandLine.Option;
             "  mobiface timeline examples/paper.xml -o paper.dat --dat-frame-rate 30",
             "  mobiface timeline --lang de --text \"Guten Tag.\" -o de.json",
             "  mobiface timeline --audio speech.wav --transcript speech.txt -o speech.json",
+            "  mobiface timeline examples/paper.xml --model avatar.glb -o avatar.json",
+            "    (frames' weights keyed by the avatar's own targets: jawOpen, viseme_aa, ...)",
             ""
         })
 final class TimelineCommand implements Callable<Integer> {
@@ -129,6 +139,7 @@ final class TimelineCommand implements Callable<Integer> {
     @Mixin SpeechOptions speech;
 
     @Mixin AudioOptions audio;
+    @Mixin ModelOptions models;
 
     @Option(
             names = {"-o", "--output"},
@@ -238,10 +249,21 @@ final class TimelineCommand implements Callable<Integer> {
             RhubarbWriter.checkDatFrameRate(datFrameRate);
         }
         progress(log, 0);
+        MorphMesh model = null;
+        RoleMapping mapping = models.mapping();
+        TargetRoles roles = null;
+        if (!FaceModels.isDefault(models.model)) {
+            List<String> warnings = new ArrayList<>();
+            model = FaceModels.read(models.model, warnings);
+            if (!quiet) {
+                ModelCommand.warnAll(warnings);
+            }
+            roles = ModelOptions.roles(model, mapping);
+        }
         VisemeSet set =
                 speech.visemes == null && chosen.isRhubarb()
                         ? VisemeSets.builtin(RhubarbShapes.PRESTON_BLAIR)
-                        : speech.visemeSet();
+                        : speech.visemeSet(roles);
         if (chosen.isRhubarb() && !RhubarbShapes.hasRhubarbShapes(set) && !quiet) {
             String note =
                     "--visemes "
@@ -276,9 +298,25 @@ final class TimelineCommand implements Callable<Integer> {
                                 shapes)
                         : null;
         switch (chosen) {
-            case JSON ->
-                    new TimelineWriter(performance, fps, new MouthOfModel(FaceModels.defaultHead()))
-                            .writeJson(buffer, null);
+            case JSON -> {
+                TimelineWriter writer =
+                        new TimelineWriter(
+                                performance, fps, new MouthOfModel(FaceModels.defaultHead()));
+                if (model != null) {
+                    List<String> names = new ArrayList<>();
+                    for (MorphTarget t : model.targets()) {
+                        names.add(t.name());
+                    }
+                    TargetBinding binding =
+                            new TargetBinding(
+                                    performance.animation().targetNames(), model, mapping);
+                    if (!quiet && binding.warning("the model") != null) {
+                        System.err.println("mobiface: warning: " + binding.warning("the model"));
+                    }
+                    writer.keyedBy(names, binding);
+                }
+                writer.writeJson(buffer, null);
+            }
             case TSV -> new TimelineWriter(performance, fps, null).writeTsv(buffer);
             case RHUBARB -> text(buffer, RhubarbWriter.json(cues, soundFile));
             case RHUBARB_TSV -> text(buffer, RhubarbWriter.tsv(cues));

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
+import java.util.function.Function;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.app.MidletHost;
@@ -13,6 +14,7 @@ import org.mobiface.core.app.RenderLoop;
 import org.mobiface.core.app.RiggedScene;
 import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -86,6 +88,7 @@ public final class EmulatorSession {
     // Render thread only.
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
+    private Function<MorphMesh, float[]> framing;
     private boolean wireframe;
     private int triangles;
     private final BufferedImage[] images = new BufferedImage[3];
@@ -128,6 +131,16 @@ public final class EmulatorSession {
         this.host = new MidletHost(head);
         this.onGlReady = onGlReady;
         this.fixedBlend = settings.device().blending() == DeviceProfile.Blending.FIXED;
+    }
+
+    /**
+     * How the model's targets play the animation's roles (the user's {@code --roles} file) and the
+     * region each level is framed on (null, or a null result: the whole model). Call before {@link
+     * #run}.
+     */
+    public void bindWith(RoleMapping roles, Function<MorphMesh, float[]> framing) {
+        scene.bindWith(roles);
+        this.framing = framing;
     }
 
     /** The host of the talking head (its lifecycle: P pauses through it). */
@@ -286,6 +299,10 @@ public final class EmulatorSession {
         }
         renderer = next;
         renderer.setWireframe(wireframe);
+        float[] region = framing == null ? null : framing.apply(model);
+        if (region != null) {
+            renderer.frameOn(region);
+        }
         triangles = model.base().triangleCount();
     }
 
