@@ -14,7 +14,6 @@ import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.core.rig.TargetRoles;
-import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.GlApi;

@@ -18,7 +18,6 @@ import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.core.rig.TargetBinding;
 import org.mobiface.core.rig.TargetRoles;
-import org.mobiface.core.script.Script;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.core.viseme.VisemeSet;
 import org.mobiface.core.viseme.VisemeSets;
