@@ -71,6 +71,7 @@ class ContactSheetTest {
     @Test
     void writesThePngAtomicallyThroughTheFixedFunctionPath(@TempDir Path dir) throws Exception {
         Path png = dir.resolve("sheets/head.png");
+        Files.createDirectories(png.getParent()); // writers never make missing folders (issue 14)
         ContactSheet.write(HEAD, png, GlApi.ES1, CW, CH, 30);
         BufferedImage back = ImageIO.read(png.toFile());
         ImageMeasures.save(back, "contact-sheet-es1-yaw30");
