@@ -38,11 +38,11 @@ import picocli.CommandLine.Option;
         name = "export",
         mixinStandardHelpOptions = true,
         description = {
-            "Export time and .glb size, dense and --keys sparse, for the paper's sample and a",
-            "long script; and the web player's frames per second in headless chromium",
-            "(SwiftShader, via tools/web/player-check.mjs) against our ES 2.0 offscreen renderer",
-            "at the same 640x480 in the same run. Needs tools/web/node_modules, chromium, and",
-            "a display for GL (xvfb-run -a)."
+            "Export time and .glb size, dense and --keys sparse, for the paper's sample and a "
+                    + "long script; and the web player's frames per second in headless chromium "
+                    + "(SwiftShader, via tools/web/player-check.mjs) against our ES 2.0 offscreen renderer "
+                    + "at the same 640x480 in the same run. Needs tools/web/node_modules, chromium, and "
+                    + "a display for GL (xvfb-run -a)."
         })
 final class BenchExportCommand implements Callable<Integer> {
     @Option(

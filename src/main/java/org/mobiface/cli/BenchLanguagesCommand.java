@@ -12,10 +12,10 @@ import picocli.CommandLine.Option;
         name = "languages",
         mixinStandardHelpOptions = true,
         description = {
-            "Synthesis real-time factors: FreeTTS kevin16 and espeak-ng on the same English",
-            "paragraph in the same run, then espeak-ng on a paragraph of similar spoken length in",
-            "each language (de, fr, es, pt-br, cmn, ja, ru, hi, ar); ratios to FreeTTS's warm",
-            "factor. Needs libespeak-ng1."
+            "Synthesis real-time factors: FreeTTS kevin16 and espeak-ng on the same English "
+                    + "paragraph in the same run, then espeak-ng on a paragraph of similar spoken length in "
+                    + "each language (de, fr, es, pt-br, cmn, ja, ru, hi, ar); ratios to FreeTTS's warm "
+                    + "factor. Needs libespeak-ng1."
         })
 final class BenchLanguagesCommand implements Callable<Integer> {
     @Option(
