@@ -10,10 +10,11 @@ import java.util.concurrent.Callable;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.script.Script;
+import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.export.ImageTextures;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.OutputPaths;
 import org.mobiface.export.WavFiles;
 import org.mobiface.export.gltf.GltfWriter;
 import org.mobiface.export.gltf.MorphAnimation;
@@ -71,11 +72,9 @@ final class ExportCommand implements Callable<Integer> {
             description = "glb, gltf or web (default: from the -o extension; a folder is web).")
     String format;
 
-    @Option(
-            names = "--model",
-            paramLabel = "MODEL",
-            description = "OBJ set folder, .gltf, .glb or .mfm file (default: the default head).")
-    String model;
+    @Mixin ModelOptions models;
+
+    @Mixin AudioOptions audio;
 
     @Option(
             names = "--fps",
@@ -126,20 +125,39 @@ final class ExportCommand implements Callable<Integer> {
                     "command line", "--key-error", "expected a weight error in (0, 1)");
         }
         Format chosen = format(output, format);
-        Script parsed = ScriptInput.read(scriptArgument.script, speech.text);
-        List<String> warnings = new ArrayList<>();
-        MorphMesh mesh = FaceModels.read(model, warnings);
-        Utterance utterance = speech.speak(parsed);
-        Performance performance =
-                Performance.of(utterance, speech.visemeSet(), speech.animationOptions());
-        String name = animationName(scriptArgument.script, speech.text);
-
         Path abs = output.toAbsolutePath();
         Path dir = chosen == Format.WEB && !isHtml(abs) ? abs : abs.getParent();
+        if (dir == abs) {
+            OutputPaths.checkFolder(dir);
+        } else {
+            OutputPaths.checkFile(abs);
+        }
+        List<String> warnings = new ArrayList<>();
+        MorphMesh mesh = FaceModels.read(models.model, warnings);
+        RoleMapping mapping = models.mapping();
+        Speaking.Spoken spoken =
+                Speaking.utterance(
+                        scriptArgument,
+                        speech,
+                        audio,
+                        m -> {
+                            if (!quiet) {
+                                System.err.println("mobiface: " + m);
+                            }
+                        });
+        Utterance utterance = spoken.utterance;
+        Performance performance =
+                Performance.of(
+                        utterance,
+                        speech.visemeSet(ModelOptions.roles(mesh, mapping)),
+                        speech.animationOptions());
+        String name = animationName(scriptArgument.script, speech.text);
+
         String stem = chosen == Format.WEB ? "talk" : stem(abs.getFileName().toString());
         String wavName = stem + ".wav";
         MorphAnimation anim =
-                PerformanceAnimation.sample(performance, mesh, fps, name, wavName, warnings);
+                PerformanceAnimation.sample(
+                        performance, mesh, mapping, fps, name, wavName, warnings);
         int denseKeys = anim.keyCount();
         if (keys.equals("sparse")) {
             anim = anim.sparse(keyError);
@@ -157,10 +175,16 @@ final class ExportCommand implements Callable<Integer> {
         if (chosen == Format.WEB) {
             String page = isHtml(abs) ? abs.getFileName().toString() : "index.html";
             WebPlayer.write(
-                    dir, page, stem + ".glb", file, wavName, utterance, name, licence(model));
+                    dir,
+                    page,
+                    stem + ".glb",
+                    file,
+                    wavName,
+                    utterance,
+                    name,
+                    licence(models.model));
             written = dir.resolve(page);
         } else {
-            Files.createDirectories(dir);
             WavFiles.write(utterance, dir.resolve(wavName));
             ModelFiles.writeFile(file, abs);
             written = abs;
@@ -170,7 +194,7 @@ final class ExportCommand implements Callable<Integer> {
                     Locale.ROOT,
                     "mobiface: %s: %s with %s (%.2f s, %d of %d keys, %d targets, %d bytes of glTF)"
                             + " and %s%n",
-                    parsed.sourceName(),
+                    spoken.source,
                     written,
                     name,
                     utterance.durationSeconds(),

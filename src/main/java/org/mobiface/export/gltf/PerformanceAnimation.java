@@ -7,6 +7,7 @@ import java.util.List;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.rig.RiggedAnimation;
+import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
@@ -36,7 +37,22 @@ public final class PerformanceAnimation {
             String name,
             String audioUri,
             List<String> warnings) {
-        RiggedAnimation rigged = new RiggedAnimation(performance.animation(), model);
+        return sample(performance, model, null, fps, name, audioUri, warnings);
+    }
+
+    /**
+     * As {@link #sample(Performance, MorphMesh, int, String, String, List)}, with the user's role
+     * mapping ({@code --roles}; null: the built-in tables only).
+     */
+    public static MorphAnimation sample(
+            Performance performance,
+            MorphMesh model,
+            RoleMapping mapping,
+            int fps,
+            String name,
+            String audioUri,
+            List<String> warnings) {
+        RiggedAnimation rigged = new RiggedAnimation(performance.animation(), model, mapping);
         String warning = rigged.warning("the model");
         if (warning != null) {
             warnings.add(warning);

@@ -10,6 +10,7 @@ import java.util.Collections;
 import java.util.List;
 import org.mobiface.core.speech.Utterance;
 import org.mobiface.export.AtomicFiles;
+import org.mobiface.export.OutputPaths;
 import org.mobiface.export.WavFiles;
 
 /**
@@ -52,10 +53,14 @@ public final class WebPlayer {
             String title,
             String licence)
             throws IOException {
-        Files.createDirectories(dir);
+        // The player's own folders: made here (only they, never a missing parent).
+        OutputPaths.folder(dir);
+        Path three = OutputPaths.folder(dir.resolve("three"));
         for (String f : THREE_FILES) {
             byte[] bytes = resource("three/" + f);
-            AtomicFiles.write(dir.resolve("three").resolve(f), out -> out.write(bytes));
+            Path file = three.resolve(f);
+            Files.createDirectories(file.getParent()); // inside the player's own folder
+            AtomicFiles.write(file, out -> out.write(bytes));
         }
         byte[] script = resource("player.js");
         AtomicFiles.write(dir.resolve("player.js"), out -> out.write(script));
