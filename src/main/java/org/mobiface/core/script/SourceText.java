@@ -49,15 +49,20 @@ final class SourceText {
         return text.charAt(offset);
     }
 
-    /** The 1-based line of an offset (an offset at the very end belongs to the last line). */
+    /**
+     * The 1-based line of an offset (an offset at the very end belongs to the last line). An offset
+     * before the text, which {@link #offset} gives when the parser's locator knows no position,
+     * counts as the start of the text.
+     */
     int line(int offset) {
-        int i = Arrays.binarySearch(lineStarts, 0, lineCount, offset);
+        int i = Arrays.binarySearch(lineStarts, 0, lineCount, Math.max(0, offset));
         return i >= 0 ? i + 1 : -i - 1;
     }
 
-    /** The 1-based column of an offset. */
+    /** The 1-based column of an offset (clamped as for {@link #line}). */
     int column(int offset) {
-        return offset - lineStarts[line(offset) - 1] + 1;
+        int o = Math.max(0, offset);
+        return o - lineStarts[line(o) - 1] + 1;
     }
 
     /** The offset of a 1-based line and column as a parser's locator reports them, or -1. */
