@@ -1,7 +1,6 @@
 package org.mobiface.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.BufferedReader;
@@ -41,18 +40,28 @@ class BenchModelsTest {
 
     @Test
     void theAnnotationProcessorGeneratedTheBenchmarkList() throws IOException {
-        try (InputStream in =
-                BenchModelsTest.class
-                        .getClassLoader()
-                        .getResourceAsStream("META-INF/BenchmarkList")) {
-            assertNotNull(
-                    in, "META-INF/BenchmarkList missing: JMH's annotation processor did not run");
-            BufferedReader r =
-                    new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
-            long blends =
-                    r.lines().filter(l -> l.contains("org.mobiface.bench.BlendBenchmark")).count();
-            assertEquals(4, blends);
+        // The main classes' list (the bench command's jar) and, on the test class path, the test
+        // benchmarks' own list (MeshoptBenchmark, ImportBenchmark) both exist: read every one.
+        java.util.List<java.net.URL> lists =
+                java.util.Collections.list(
+                        BenchModelsTest.class
+                                .getClassLoader()
+                                .getResources("META-INF/BenchmarkList"));
+        assertTrue(
+                !lists.isEmpty(),
+                "META-INF/BenchmarkList missing: JMH's annotation processor did not run");
+        long blends = 0;
+        for (java.net.URL url : lists) {
+            try (InputStream in = url.openStream()) {
+                BufferedReader r =
+                        new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
+                blends +=
+                        r.lines()
+                                .filter(l -> l.contains("org.mobiface.bench.BlendBenchmark"))
+                                .count();
+            }
         }
+        assertEquals(4, blends);
     }
 
     private static void assertBetween(double lo, double hi, double v) {
