@@ -136,15 +136,7 @@ final class ExportCommand implements Callable<Integer> {
         MorphMesh mesh = FaceModels.read(models.model, warnings);
         RoleMapping mapping = models.mapping();
         Speaking.Spoken spoken =
-                Speaking.utterance(
-                        scriptArgument,
-                        speech,
-                        audio,
-                        m -> {
-                            if (!quiet) {
-                                System.err.println("mobiface: " + m);
-                            }
-                        });
+                Speaking.utterance(scriptArgument, speech, audio, Speaking.stderrUnless(quiet));
         Utterance utterance = spoken.utterance;
         Performance performance =
                 Performance.of(

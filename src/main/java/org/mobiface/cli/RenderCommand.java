@@ -120,15 +120,7 @@ final class RenderCommand implements Callable<Integer> {
         RoleMapping mapping = models.mapping();
         TargetRoles roles = ModelOptions.roles(model, mapping);
         Utterance utterance =
-                Speaking.utterance(
-                                scriptArgument,
-                                speech,
-                                audio,
-                                m -> {
-                                    if (!quiet) {
-                                        System.err.println("mobiface: " + m);
-                                    }
-                                })
+                Speaking.utterance(scriptArgument, speech, audio, Speaking.stderrUnless(quiet))
                         .utterance;
         Performance performance =
                 Performance.of(utterance, speech.visemeSet(roles), speech.animationOptions());

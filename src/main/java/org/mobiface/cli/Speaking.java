@@ -35,6 +35,18 @@ final class Speaking {
     private Speaking() {}
 
     /**
+     * The messages sink of a command: each line on stderr as {@code mobiface: ...}, none when
+     * quiet.
+     */
+    static Consumer<String> stderrUnless(boolean quiet) {
+        return m -> {
+            if (!quiet) {
+                System.err.println("mobiface: " + m);
+            }
+        };
+    }
+
+    /**
      * @param messages receives the lines worth saying on stderr (channel choice, warnings)
      */
     static Spoken utterance(
