@@ -15,9 +15,13 @@ import org.mobiface.emulator.gl.OffscreenRenderer;
 /**
  * {@code mobiface bench render}'s procedure for one device profile and GL path: the animation
  * cycled at 30 fps, bound to the model and rendered offscreen at the profile's screen size and
- * blend arithmetic; first untimed warm-up frames, then a pass timed as a whole (the loop's time per
- * frame), then a measuring pass that charges each stage ({@link FrameTimings}), then a bare JOGL
- * draw of the neutral mesh's VBO as the baseline of the same run. Not thread-safe (GL).
+ * blend arithmetic, against a bare JOGL draw of the neutral mesh's VBO ({@link BareMeshDraw}) as
+ * the baseline, both open at once. First untimed warm-up frames of each; then the timed pass, which
+ * alternates blocks of {@value #BLOCK} loop frames with blocks of as many bare frames and sums each
+ * side's blocks (the loop's and the bare draw's time per frame), so that a change in the machine's
+ * load during the pass (other processes share the cores) falls on both sides of the ratio alike;
+ * then a measuring pass of the loop that charges each stage ({@link FrameTimings}). Not thread-safe
+ * (GL).
  */
 public final class RenderMeasure {
     /** One row of the table. */
@@ -42,6 +46,9 @@ public final class RenderMeasure {
         }
     }
 
+    /** Frames per block of the alternating timed pass. */
+    static final int BLOCK = 10;
+
     private RenderMeasure() {}
 
     /**
@@ -62,40 +69,48 @@ public final class RenderMeasure {
         float[] modelWeights = new float[rig.targetCount()];
         BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
         FrameTimings timings = new FrameTimings();
-        double loopMs;
+        long loopNanos = 0;
+        long bareNanos = 0;
         String gl;
-        try (OffscreenRenderer r = OffscreenRenderer.open(model, api, w, h, 0.0, fixed)) {
+        try (OffscreenRenderer r = OffscreenRenderer.open(model, api, w, h, 0.0, fixed);
+                BareMeshDraw bare = BareMeshDraw.open(model.base(), api, w, h)) {
             gl = r.glInfo().toString();
-            frames(rig, modelWeights, r, image, animFrames, warmup, null);
-            long t0 = System.nanoTime();
-            frames(rig, modelWeights, r, image, animFrames, frames, null);
-            loopMs = (System.nanoTime() - t0) / 1e6 / frames;
-            frames(rig, modelWeights, r, image, animFrames, frames, timings);
-        }
-        double bareMs;
-        try (BareMeshDraw bare = BareMeshDraw.open(model.base(), api, w, h)) {
+            int next = frames(rig, modelWeights, r, image, animFrames, 0, warmup, null);
             for (int i = 0; i < warmup; i++) {
                 bare.drawFrame();
             }
-            long t0 = System.nanoTime();
-            for (int i = 0; i < frames; i++) {
-                bare.drawFrame();
+            for (int done = 0; done < frames; done += BLOCK) {
+                int n = Math.min(BLOCK, frames - done);
+                long t0 = System.nanoTime();
+                next = frames(rig, modelWeights, r, image, animFrames, next, n, null);
+                long t1 = System.nanoTime();
+                for (int i = 0; i < n; i++) {
+                    bare.drawFrame();
+                }
+                bareNanos += System.nanoTime() - t1;
+                loopNanos += t1 - t0;
             }
-            bareMs = (System.nanoTime() - t0) / 1e6 / frames;
+            frames(rig, modelWeights, r, image, animFrames, next, frames, timings);
         }
+        double loopMs = loopNanos / 1e6 / frames;
+        double bareMs = bareNanos / 1e6 / frames;
         return new Result(loopMs, bareMs, timings, gl);
     }
 
-    /** Draws n frames; with timings (the measuring mode) each stage is charged. */
-    private static void frames(
+    /**
+     * Draws n frames from animation frame {@code first} on (cycling); with timings (the measuring
+     * mode) each stage is charged. Returns the animation frame after the last one drawn.
+     */
+    private static int frames(
             RiggedAnimation rig,
             float[] modelWeights,
             OffscreenRenderer renderer,
             BufferedImage image,
             int animFrames,
+            int first,
             int n,
             FrameTimings timings) {
-        for (int i = 0; i < n; i++) {
+        for (int i = first; i < first + n; i++) {
             long t0 = timings == null ? 0 : System.nanoTime();
             rig.evaluate(Performance.frameTime(i % animFrames, 30), modelWeights);
             if (timings != null) {
@@ -106,5 +121,6 @@ public final class RenderMeasure {
                 timings.frameDone();
             }
         }
+        return (first + n) % animFrames;
     }
 }

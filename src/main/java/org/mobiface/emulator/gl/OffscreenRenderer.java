@@ -14,6 +14,8 @@ import com.jogamp.opengl.util.glsl.fixedfunc.ShaderSelectionMode;
 import java.awt.image.BufferedImage;
 import java.awt.image.DataBufferInt;
 import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.IntBuffer;
 import java.util.Objects;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
@@ -50,6 +52,10 @@ public final class OffscreenRenderer implements AutoCloseable {
     private final int width;
     private final int height;
     private final ByteBuffer pixels;
+
+    /** {@link #pixels} as ints, each pixel's bytes R, G, B, A little-endian: 0xAABBGGRR. */
+    private final IntBuffer pixelInts;
+
     private float[] weights = new float[0];
     private FrameTimings timings;
     private long readbackStart;
@@ -69,6 +75,7 @@ public final class OffscreenRenderer implements AutoCloseable {
         this.width = width;
         this.height = height;
         this.pixels = ByteBuffer.allocateDirect(width * height * 4);
+        this.pixelInts = pixels.duplicate().order(ByteOrder.LITTLE_ENDIAN).asIntBuffer();
     }
 
     /**
@@ -321,14 +328,12 @@ public final class OffscreenRenderer implements AutoCloseable {
         }
         int[] out = ((DataBufferInt) into.getRaster().getDataBuffer()).getData();
         for (int y = 0; y < height; y++) {
-            int src = (height - 1 - y) * width * 4; // GL row 0 is the bottom one
             int dst = y * width;
-            for (int x = 0; x < width; x++) {
-                int r = pixels.get(src) & 255;
-                int g = pixels.get(src + 1) & 255;
-                int b = pixels.get(src + 2) & 255;
-                out[dst + x] = 0xFF000000 | r << 16 | g << 8 | b;
-                src += 4;
+            // GL row 0 is the bottom one; one bulk copy a row, then RGBA bytes to opaque ARGB.
+            pixelInts.get((height - 1 - y) * width, out, dst, width);
+            for (int x = dst; x < dst + width; x++) {
+                int abgr = out[x]; // the bytes R, G, B, A read as a little-endian int
+                out[x] = 0xFF000000 | (abgr & 0xFF) << 16 | abgr & 0xFF00 | (abgr >>> 16) & 0xFF;
             }
         }
         if (timings != null) {
