@@ -1,6 +1,7 @@
 package org.mobiface.bench;
 
 import java.awt.image.BufferedImage;
+import java.lang.management.ManagementFactory;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.app.FrameTimings;
@@ -20,8 +21,10 @@ import org.mobiface.emulator.gl.OffscreenRenderer;
  * alternates blocks of {@value #BLOCK} loop frames with blocks of as many bare frames and sums each
  * side's blocks (the loop's and the bare draw's time per frame), so that a change in the machine's
  * load during the pass (other processes share the cores) falls on both sides of the ratio alike;
- * then a measuring pass of the loop that charges each stage ({@link FrameTimings}). Not thread-safe
- * (GL).
+ * then a measuring pass of the loop that charges each stage ({@link FrameTimings}). Beside the wall
+ * clock, each side's blocks are charged the process's CPU time (all threads, llvmpipe's rasteriser
+ * threads included): the work a frame costs, which other processes on the machine disturb far less
+ * than its wall time. Not thread-safe (GL).
  */
 public final class RenderMeasure {
     /** One row of the table. */
@@ -32,15 +35,32 @@ public final class RenderMeasure {
         /** Mean ms per frame of the bare draw. */
         public final double bareMillis;
 
+        /**
+         * Mean ms of the process's CPU time (every thread: the render loop's, llvmpipe's rasteriser
+         * threads') per frame of the timed pass; NaN where the JVM does not tell.
+         */
+        public final double loopCpuMillis;
+
+        /** The same for the bare draw's frames. */
+        public final double bareCpuMillis;
+
         /** The measuring pass's stage times. */
         public final FrameTimings timings;
 
         /** What the driver reported. */
         public final String glInfo;
 
-        Result(double loopMillis, double bareMillis, FrameTimings timings, String glInfo) {
+        Result(
+                double loopMillis,
+                double bareMillis,
+                double loopCpuMillis,
+                double bareCpuMillis,
+                FrameTimings timings,
+                String glInfo) {
             this.loopMillis = loopMillis;
             this.bareMillis = bareMillis;
+            this.loopCpuMillis = loopCpuMillis;
+            this.bareCpuMillis = bareCpuMillis;
             this.timings = timings;
             this.glInfo = glInfo;
         }
@@ -71,6 +91,8 @@ public final class RenderMeasure {
         FrameTimings timings = new FrameTimings();
         long loopNanos = 0;
         long bareNanos = 0;
+        long loopCpu = 0;
+        long bareCpu = 0;
         String gl;
         try (OffscreenRenderer r = OffscreenRenderer.open(model, api, w, h, 0.0, fixed);
                 BareMeshDraw bare = BareMeshDraw.open(model.base(), api, w, h)) {
@@ -81,20 +103,40 @@ public final class RenderMeasure {
             }
             for (int done = 0; done < frames; done += BLOCK) {
                 int n = Math.min(BLOCK, frames - done);
+                long c0 = processCpuNanos();
                 long t0 = System.nanoTime();
                 next = frames(rig, modelWeights, r, image, animFrames, next, n, null);
                 long t1 = System.nanoTime();
+                long c1 = processCpuNanos();
                 for (int i = 0; i < n; i++) {
                     bare.drawFrame();
                 }
                 bareNanos += System.nanoTime() - t1;
+                bareCpu += processCpuNanos() - c1;
                 loopNanos += t1 - t0;
+                loopCpu += c1 - c0;
             }
             frames(rig, modelWeights, r, image, animFrames, next, frames, timings);
         }
         double loopMs = loopNanos / 1e6 / frames;
         double bareMs = bareNanos / 1e6 / frames;
-        return new Result(loopMs, bareMs, timings, gl);
+        boolean cpu = processCpuNanos() >= 0;
+        return new Result(
+                loopMs,
+                bareMs,
+                cpu ? loopCpu / 1e6 / frames : Double.NaN,
+                cpu ? bareCpu / 1e6 / frames : Double.NaN,
+                timings,
+                gl);
+    }
+
+    /** CPU time of the whole process so far (all threads), or -1 where the JVM does not tell. */
+    private static long processCpuNanos() {
+        java.lang.management.OperatingSystemMXBean os =
+                ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean sun
+                ? sun.getProcessCpuTime()
+                : -1;
     }
 
     /**

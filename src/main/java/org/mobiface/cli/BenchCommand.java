@@ -152,7 +152,10 @@ final class BenchCommand implements Runnable {
                         + " blend arithmetic; the time per frame split into weights, blend,"
                         + " upload, draw and read-back (a second pass with glFinish() between the"
                         + " stages); and the loop's time per frame as a ratio to a bare JOGL draw"
-                        + " of the neutral mesh's VBO measured in the same run.",
+                        + " of the neutral mesh's VBO measured in the same run, the two timed in"
+                        + " alternating blocks of 10 frames so that a change in the machine's load"
+                        + " falls on both; the same as process CPU time (all threads, llvmpipe's"
+                        + " rasteriser threads included), which that load disturbs far less.",
                 "Run under xvfb-run -a where there is no display."
             })
     static final class Render implements Callable<Integer> {
@@ -215,8 +218,9 @@ final class BenchCommand implements Runnable {
             List<String> notes = new ArrayList<>();
             out.line(
                     "| profile | GL | screen | blend | fps | weights | blend | upload | draw |"
-                            + " read-back | loop ms/frame | bare draw ms/frame | loop ÷ bare |");
-            out.line("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+                            + " read-back | loop ms/frame | bare draw ms/frame | loop ÷ bare |"
+                            + " loop CPU ms/frame | bare CPU ms/frame | CPU loop ÷ bare |");
+            out.line("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
             for (DeviceProfile profile : profiles) {
                 // The master on every profile, so the rows compare; bench lod covers the levels.
                 MorphMesh model = FaceModels.defaultHead();
@@ -232,7 +236,7 @@ final class BenchCommand implements Runnable {
                     String gl = r.glInfo;
                     out.line(
                             "| %s | %s | %dx%d | %s | %.1f | %.3f | %.3f | %.3f | %.3f | %.3f |"
-                                    + " %.2f | %.2f | %.2f |",
+                                    + " %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |",
                             profile.id(),
                             api.id(),
                             w,
@@ -246,7 +250,10 @@ final class BenchCommand implements Runnable {
                             timings.meanMillis(Stage.READBACK),
                             loopMs,
                             bareMs,
-                            loopMs / bareMs);
+                            loopMs / bareMs,
+                            r.loopCpuMillis,
+                            r.bareCpuMillis,
+                            r.loopCpuMillis / r.bareCpuMillis);
                     String note = api.id() + ": " + gl;
                     if (!notes.contains(note)) {
                         notes.add(note);
