@@ -45,7 +45,8 @@ import picocli.CommandLine.Option;
             BenchCommand.Pipeline.class,
             BenchCommand.Blend.class,
             BenchCommand.Render.class,
-            BenchLodCommand.class
+            BenchLodCommand.class,
+            BenchContactsCommand.class
         })
 final class BenchCommand implements Runnable {
     @picocli.CommandLine.Spec picocli.CommandLine.Model.CommandSpec spec;
