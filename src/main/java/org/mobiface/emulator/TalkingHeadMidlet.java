@@ -295,28 +295,16 @@ public final class TalkingHeadMidlet implements Midlet, RenderLoop.Scene {
     @Override
     public void weightsAt(double seconds, float[] out) {
         Take f = frame == null ? idle : frame;
-        f.performance.animation().evaluate(seconds, out);
         int target;
         double t;
         synchronized (this) {
             target = previewTarget;
             t = previewClock.seconds();
         }
-        if (target < 0) {
-            return;
-        }
-        float p = (float) previewEnvelope(t);
-        if (p <= 0f) {
-            return;
-        }
-        // The previewed emotion rises over whatever the script asked for; the other emotions give
-        // way so that the preview reads clearly. The overlay is applied after the blend rule.
-        for (int e : emotionTargets) {
-            if (e >= 0 && e != target) {
-                out[e] *= 1f - p;
-            }
-        }
-        out[target] = Math.max(out[target], p);
+        // The previewed emotion rises over whatever the script asked for and the other emotions
+        // give way, after the blend rule (under paper the rule is applied again: sum <= 1).
+        float p = target < 0 ? 0f : (float) previewEnvelope(t);
+        f.performance.animation().evaluate(seconds, out, p > 0f ? target : -1, p);
     }
 
     /** 0 -> 1 (smoothstep) over the ramp, held, then back to 0 by {@link #PREVIEW_SECONDS}. */

@@ -55,18 +55,34 @@ public enum BlendMode {
      * weights, then the rest (blink). Every raw weight is already in [0,1] and the viseme sum at
      * most 1 (up to float rounding); the last step clamps each weight to [0,1] again so rounding
      * never leaks out.
+     *
+     * @param contact the share of the viseme weights the lip contacts hold ({@link
+     *     VisemeTrack#evaluate}); under {@link #PAPER} that share is served before the others
      */
-    void apply(float[] w, int visemes, int emotions, int count) {
+    void apply(float[] w, int visemes, int emotions, int count, float contact) {
         switch (this) {
             case PAPER -> {
-                // All weights share one budget: scale them all alike, keeping their proportions.
+                // All weights share one budget: scale them all alike, keeping their proportions,
+                // except that a lip contact is a constraint, not a weight: the visemes keep the
+                // contact share c of their own scale (factor f + (1 − f)·c, so at a full contact
+                // they stay whole) and the other weights share what is left of the budget.
                 double sum = 0;
+                double speech = 0;
                 for (int i = 0; i < count; i++) {
                     sum += w[i];
+                    if (i < visemes) {
+                        speech = sum;
+                    }
                 }
                 if (sum > 1) {
                     // A millionth of headroom so float rounding cannot push the sum past 1.
-                    scale(w, 0, count, (1 - 1e-6) / sum);
+                    double budget = 1 - 1e-6;
+                    double f = budget / sum;
+                    double fv = Math.min(f + (1 - f) * contact, speech > 0 ? budget / speech : 1);
+                    double rest = sum - speech;
+                    double fo = rest > 0 ? Math.max(0, budget - fv * speech) / rest : 0;
+                    scale(w, 0, visemes, fv);
+                    scale(w, visemes, count, fo);
                 }
             }
             case LAYERED -> {

@@ -21,13 +21,9 @@ import java.util.Arrays;
  *       without a jump: each evaluation visits only the segments within the window.
  *   <li><b>Normalisation.</b> w_v(t) = Σ_{s: target(s)=v} D_s(t) / Σ_s D_s(t). Rest segments count
  *       in the denominator and drive no target, so the weights sum to at most 1.
- *   <li><b>Contact.</b> For each b/m/p/em or f/v segment, a gate g(t) is 1 over the middle {@code
- *       contactShare} of the phone and eases (smoothstep) to 0 over at most {@code
- *       contactRampSeconds} on either side, never past the centre of a neighbouring segment. The
- *       weights become (1 − g)·w + g·e, e the one-hot vector of the phone's target. At the phone
- *       centre g = 1: the target is exactly 1 and every other viseme 0, however short the phone.
- *       Gates of different segments therefore never overlap at a segment centre, and convex mixing
- *       keeps each weight in [0,1] and the sum at most 1.
+ *   <li><b>Contact.</b> {@link ContactGates}: each b/m/p/em or f/v phone holds its target at
+ *       exactly 1 (every other viseme 0) from its start to its end, easing in and out over at most
+ *       the class's ramp outside the phone, never past a neighbouring centre.
  * </ol>
  *
  * <p>Limits: the rates are chosen by eye, not fitted to motion capture; the gate overrides the
@@ -58,11 +54,7 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
     private final double[] scaleAfter;
     private final int[] influenceLo; // segments that can reach into segment i: influenceLo..Hi
     private final int[] influenceHi;
-    private final boolean[] contact;
-    private final double[] holdLo;
-    private final double[] holdHi;
-    private final double[] rampIn;
-    private final double[] rampOut;
+    private final ContactGates gates;
 
     CoarticulatedVisemeTrack(VisemeSegments segments, int visemeCount) {
         this.visemeCount = visemeCount;
@@ -79,11 +71,6 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
         scaleAfter = new double[n];
         influenceLo = new int[n];
         influenceHi = new int[n];
-        contact = new boolean[n];
-        holdLo = new double[n];
-        holdHi = new double[n];
-        rampIn = new double[n];
-        rampOut = new double[n];
         for (int i = 0; i < n; i++) {
             PhoneClass c = segments.phoneClass[i];
             double centre = segments.centre(i);
@@ -98,17 +85,8 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
             floorAfter[i] = StrictMath.exp(-c.carryOverRate * WINDOW_SECONDS);
             scaleBefore[i] = c.dominance / (1 - floorBefore[i]);
             scaleAfter[i] = c.dominance / (1 - floorAfter[i]);
-            if (c.guaranteesContact()) {
-                double hold = 0.5 * c.contactShare * (segments.end[i] - segments.start[i]);
-                double prevCentre = i > 0 ? segments.centre(i - 1) : Double.NEGATIVE_INFINITY;
-                double nextCentre = i + 1 < n ? segments.centre(i + 1) : Double.POSITIVE_INFINITY;
-                contact[i] = true;
-                holdLo[i] = centre - hold;
-                holdHi[i] = centre + hold;
-                rampIn[i] = Math.min(c.contactRampSeconds, holdLo[i] - prevCentre);
-                rampOut[i] = Math.min(c.contactRampSeconds, nextCentre - holdHi[i]);
-            }
         }
+        gates = new ContactGates(segments);
         // A segment's dominance lies within [start − W, end + W]; both bounds increase with the
         // index, so two cursors find, for each segment, the range of segments reaching into it.
         int lo = 0;
@@ -126,11 +104,11 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
     }
 
     @Override
-    public void evaluate(double t, float[] out) {
+    public float evaluate(double t, float[] out) {
         Arrays.fill(out, 0, visemeCount, 0f);
         int n = seg.count;
         if (n == 0) {
-            return;
+            return 0f;
         }
         int i = seg.indexAt(t);
         double total = 0;
@@ -150,21 +128,7 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
             out[v] = Math.min(1f, out[v] * inv);
         }
         // A contact gate reaches at most to the neighbouring centres, so only i-1..i+1 can apply.
-        for (int s = Math.max(0, i - 1), last = Math.min(n - 1, i + 1); s <= last; s++) {
-            if (contact[s]) {
-                double g = gate(s, t);
-                if (g > 0) {
-                    float keep = (float) (1 - g);
-                    for (int v = 0; v < visemeCount; v++) {
-                        out[v] *= keep;
-                    }
-                    int v = seg.target[s];
-                    if (v >= 0) {
-                        out[v] = Math.min(1f, out[v] + (float) g);
-                    }
-                }
-            }
-        }
+        return gates.apply(t, i, out, visemeCount);
     }
 
     private double dominance(int s, double t) {
@@ -182,17 +146,5 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
                     : scaleAfter[s] * (StrictMath.exp(-rateAfter[s] * tau) - floorAfter[s]);
         }
         return alpha[s];
-    }
-
-    private double gate(int s, double t) {
-        if (t < holdLo[s]) {
-            double d = holdLo[s] - t;
-            return d >= rampIn[s] ? 0 : EnvelopeTrack.smoothstep(1 - d / rampIn[s]);
-        }
-        if (t > holdHi[s]) {
-            double d = t - holdHi[s];
-            return d >= rampOut[s] ? 0 : EnvelopeTrack.smoothstep(1 - d / rampOut[s]);
-        }
-        return 1;
     }
 }

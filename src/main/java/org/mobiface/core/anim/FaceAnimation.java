@@ -23,8 +23,15 @@ import org.mobiface.core.speech.Utterance;
  * bisection, with no cursor state.
  */
 public final class FaceAnimation {
-    /** Name of the blink target, the last one. */
+    /** Name of the blink target, after the emotions. */
     public static final String BLINK_TARGET = "blink";
+
+    /**
+     * Suffix of an emotion's lips-together variant ({@code surpriseClosed}): the emotion without
+     * the action units that part the lips or move the lower lip (docs/animation.md, "Lip contacts
+     * under emotion"). During a lip contact the contact share of each emotion's weight moves to it.
+     */
+    public static final String CLOSED_SUFFIX = "Closed";
 
     private final List<String> targetNames;
     private final int visemeCount;
@@ -82,6 +89,9 @@ public final class FaceAnimation {
             add(names, index, e.targetName());
         }
         add(names, index, BLINK_TARGET);
+        for (Emotion e : EmotionRamps.DRIVEN) {
+            add(names, index, closedTarget(e.targetName()));
+        }
 
         VisemeSegments segments = VisemeSegments.of(u, visemeKeys, visemeIndex, o.silenceTarget());
         int v = visemeTargets.size();
@@ -109,6 +119,11 @@ public final class FaceAnimation {
                 o.blend());
     }
 
+    /** The lips-together variant of an emotion target: {@code surprise} -> {@code surpriseClosed}. */
+    public static String closedTarget(String emotionTarget) {
+        return emotionTarget + CLOSED_SUFFIX;
+    }
+
     private static void add(List<String> names, Map<String, Integer> index, String name) {
         if (index.put(name, names.size()) != null) {
             throw new IllegalArgumentException("target '" + name + "' appears twice");
@@ -116,7 +131,10 @@ public final class FaceAnimation {
         names.add(name);
     }
 
-    /** The viseme targets, then the six emotions, then {@code blink}. */
+    /**
+     * The viseme targets, then the six emotions, then {@code blink}, then the six emotions'
+     * lips-together variants ({@link #closedTarget}) in the same order.
+     */
     public List<String> targetNames() {
         return targetNames;
     }
@@ -141,12 +159,48 @@ public final class FaceAnimation {
      * BlendMode}. Allocates nothing and does not check its arguments.
      */
     public void evaluate(double seconds, float[] out) {
+        evaluate(seconds, out, -1, 0f);
+    }
+
+    /**
+     * As {@link #evaluate(double, float[])}, with one emotion raised over the script's (the
+     * emulator's preview keys): after the blend rule, {@code overlayEmotion} (an index into {@link
+     * #targetNames()}, one of the six emotions, or -1 for none) becomes at least {@code level} and
+     * the other emotions give way by {@code 1 − level}, so the preview reads clearly even under
+     * speech. Under {@link BlendMode#PAPER} the paper's rule is applied once more afterwards, so the
+     * sum of all weights stays at most 1 with the preview too. Allocates nothing.
+     */
+    public void evaluate(double seconds, float[] out, int overlayEmotion, float level) {
         double t = seconds > 0 ? Math.min(seconds, duration) : 0;
-        visemes.evaluate(t, out);
-        for (int i = 0; i < emotions.length; i++) {
-            out[visemeCount + i] = emotions[i].valueAt(t);
+        float contact = Math.min(1f, visemes.evaluate(t, out));
+        int e0 = visemeCount;
+        int n = emotions.length;
+        for (int i = 0; i < n; i++) {
+            out[e0 + i] = emotions[i].valueAt(t);
         }
-        out[visemeCount + emotions.length] = blink.valueAt(t);
-        blend.apply(out, visemeCount, emotions.length, count);
+        out[e0 + n] = blink.valueAt(t);
+        blend.apply(out, visemeCount, n, e0 + n + 1, contact);
+        if (overlayEmotion >= e0 && overlayEmotion < e0 + n && level > 0f) {
+            float p = Math.min(1f, level);
+            for (int i = e0; i < e0 + n; i++) {
+                if (i != overlayEmotion) {
+                    out[i] *= 1f - p;
+                }
+            }
+            out[overlayEmotion] = Math.max(out[overlayEmotion], p);
+            if (blend == BlendMode.PAPER) {
+                blend.apply(out, visemeCount, n, e0 + n + 1, contact);
+            }
+        }
+        // Speech owns the lips during a contact: the contact share of each emotion moves to its
+        // lips-together variant, which keeps the brows, eyes and mouth corners. The two weights
+        // add up to the emotion's, so every sum the blend mode bounds stays as it was.
+        int closed = e0 + n + 1;
+        for (int i = 0; i < n; i++) {
+            float w = out[e0 + i];
+            float c = contact * w;
+            out[closed + i] = c;
+            out[e0 + i] = w - c;
+        }
     }
 }

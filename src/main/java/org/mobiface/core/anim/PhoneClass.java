@@ -20,11 +20,12 @@ import java.util.Map;
 enum PhoneClass {
     // Silence holds the mouth at rest but yields to neighbours in short pauses.
     SILENCE("pau h# sil sp brth", 0.6, 30, 30, 0, 0),
-    // Lips must close: the strongest, fastest dominance, and closure is guaranteed over the middle
-    // 60 %.
-    BILABIAL("b m p em", 1.0, 30, 40, 0.6, 0.06),
-    // Lower lip to upper teeth: guaranteed over the middle half.
-    LABIODENTAL("f v", 1.0, 30, 40, 0.5, 0.06),
+    // Lips must close: the strongest, fastest dominance, and closure is guaranteed over the whole
+    // phone (the lips are shut for all of a stop's closure and a nasal's murmur), ramping in and
+    // out over at most 60 ms outside it.
+    BILABIAL("b m p em", 1.0, 30, 40, 1.0, 0.06),
+    // Lower lip to upper teeth for the whole frication: guaranteed over the whole phone.
+    LABIODENTAL("f v", 1.0, 30, 40, 1.0, 0.06),
     // Lip rounding is prepared early, across the consonants before it: slow anticipatory rate.
     ROUNDED("uw uh ow oy w", 1.0, 12, 25, 0, 0),
     // Rhotics round the lips a little and are anticipated a little.

@@ -24,7 +24,8 @@ import java.util.Map;
  * has those, else {@code oculus15} when it has Oculus, VRM vowel or ARKit mouth shapes. The roles a
  * model should have are that set's visemes, the six emotions and {@code blink}; {@link
  * #missingRoles()} lists those it lacks and {@link #message()} says what the animation does without
- * them.
+ * them. Each resolved emotion also gets its lips-together role ({@code surpriseClosed}): the
+ * model's own target by the tables, else derived by {@link LipParting}.
  *
  * <p>Immutable and thread-safe.
  */
@@ -145,6 +146,7 @@ public final class TargetRoles {
                 }
             }
         }
+        LipParting.derive(EMOTION_ROLES, roles, ruleOf);
         String set = visemeSet(roles);
         List<String> expected = new ArrayList<>();
         expected.addAll(OCULUS15.equals(set) ? OCULUS_ROLES : TABLE1_ROLES);
