@@ -11,6 +11,7 @@ import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.Locale;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 import org.mobiface.export.ModelFiles;
@@ -37,7 +38,8 @@ public final class LodStartup {
         int height = Integer.parseInt(args[3]);
         BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
         try (OffscreenRenderer r =
-                OffscreenRenderer.open(model, GlApi.ES1, width, height, 0, true)) {
+                OffscreenRenderer.open(
+                        model, GlApi.ES1, width, height, 0, true, Framing.FACE)) {
             r.render(frames[0], image);
             long startup =
                     System.currentTimeMillis()

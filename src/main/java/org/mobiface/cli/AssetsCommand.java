@@ -13,6 +13,7 @@ import java.util.concurrent.Callable;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.TextureImage;
 import org.mobiface.core.model.HeadLevels;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.ContactSheet;
@@ -90,7 +91,14 @@ final class AssetsCommand implements Callable<Integer> {
         AtomicFiles.write(
                 dir.resolve("MANIFEST.sha256"), sums.toString().getBytes(StandardCharsets.UTF_8));
         if (!noSheet) {
-            ContactSheet.write(head, dir.resolve(MASTER + "-sheet.png"), GlApi.ES2, 200, 240, 0.0);
+            ContactSheet.write(
+                    head,
+                    dir.resolve(MASTER + "-sheet.png"),
+                    GlApi.ES2,
+                    200,
+                    240,
+                    0.0,
+                    Framing.FACE);
         }
         if (!quiet) {
             System.err.printf(

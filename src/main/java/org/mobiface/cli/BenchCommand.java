@@ -26,6 +26,7 @@ import org.mobiface.emulator.FrameTimings;
 import org.mobiface.emulator.FrameTimings.Stage;
 import org.mobiface.emulator.TargetBinding;
 import org.mobiface.emulator.gl.BareMeshDraw;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 import org.mobiface.export.TimelineWriter;
@@ -299,7 +300,8 @@ final class BenchCommand implements Runnable {
                     double loopMs;
                     String gl;
                     try (OffscreenRenderer r =
-                            OffscreenRenderer.open(model, api, w, h, 0.0, fixed)) {
+                            OffscreenRenderer.open(
+                                    model, api, w, h, 0.0, fixed, Framing.FACE)) {
                         gl = r.glInfo().toString();
                         FrameRun run =
                                 new FrameRun(

@@ -1,5 +1,7 @@
 package org.mobiface.cli;
 
+import org.mobiface.emulator.gl.Framing;
+
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.GlApi;
@@ -43,6 +45,21 @@ final class DeviceOptions {
                     "Level of detail of the default head by triangle count: 922, 552, 304, 193, 137"
                             + " or the master's (default: the largest that fits the device's budgets).")
     Integer lod;
+
+    @Option(
+            names = "--framing",
+            paramLabel = "WHAT",
+            defaultValue = "face",
+            description =
+                    "What the camera fits on screen: face (default: brows to chin at least half the"
+                            + " height, the whole head in view), head (the model's box, the"
+                            + " framing before 'face') or full (the box of every target too).")
+    String framing;
+
+    /** The --framing choice. */
+    Framing framing() {
+        return Framing.fromName(framing);
+    }
 
     /** The profile with the --gl and --size overrides applied. */
     DeviceProfile profile() {

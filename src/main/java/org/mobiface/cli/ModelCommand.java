@@ -21,6 +21,7 @@ import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.model.BinaryModelFormat;
 import org.mobiface.core.model.MouthMetrics;
 import org.mobiface.core.model.TargetRoles;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.export.ContactSheet;
 import org.mobiface.export.ModelFiles;
@@ -347,12 +348,22 @@ final class ModelCommand implements Runnable {
                 description = "Size of each cell (default ${DEFAULT-VALUE}).")
         String cell;
 
+        @Option(
+                names = "--framing",
+                paramLabel = "WHAT",
+                defaultValue = "face",
+                description =
+                        "What each cell's camera fits: face (default), head or full, as in"
+                                + " render and say.")
+        String framing;
+
         @Override
         public Integer call() throws IOException {
             GlApi api = GlApi.parse(gl);
             int[] wh = parseSize(cell, "--cell");
+            Framing f = Framing.fromName(framing);
             MorphMesh m = model.read();
-            ContactSheet.write(m, output, api, wh[0], wh[1], 0.0);
+            ContactSheet.write(m, output, api, wh[0], wh[1], 0.0, f);
             System.err.printf(
                     Locale.ROOT, "mobiface: wrote %s: %d cells%n", output, m.targets().size() + 1);
             return 0;

@@ -158,7 +158,8 @@ final class RenderCommand implements Callable<Integer> {
                                 w,
                                 h,
                                 0.0,
-                                profile.blending() == DeviceProfile.Blending.FIXED);
+                                profile.blending() == DeviceProfile.Blending.FIXED,
+                                deviceOptions.framing());
                 VideoEncoder video =
                         ffmpeg ? new VideoEncoder(output, w, h, fps, wavForVideo) : null) {
             if (glInfo) {

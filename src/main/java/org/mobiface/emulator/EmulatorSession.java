@@ -8,6 +8,7 @@ import java.util.Objects;
 import java.util.function.Consumer;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.emulator.FrameTimings.Stage;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -41,12 +42,20 @@ public final class EmulatorSession {
      * @param api the GL pipeline (the profile's, or the {@code --gl} override)
      * @param title the window title
      * @param exitWhenDone end the session when the head is done speaking and input has ended
+     * @param framing what the camera fits on screen
      */
-    public record Settings(DeviceProfile device, GlApi api, String title, boolean exitWhenDone) {
+    public record Settings(
+            DeviceProfile device, GlApi api, String title, boolean exitWhenDone, Framing framing) {
         public Settings {
             Objects.requireNonNull(device, "device");
             Objects.requireNonNull(api, "api");
             Objects.requireNonNull(title, "title");
+            Objects.requireNonNull(framing, "framing");
+        }
+
+        /** Settings with the default {@link Framing#FACE}. */
+        public Settings(DeviceProfile device, GlApi api, String title, boolean exitWhenDone) {
+            this(device, api, title, exitWhenDone, Framing.FACE);
         }
     }
 
@@ -283,7 +292,13 @@ public final class EmulatorSession {
         DeviceProfile d = settings.device();
         OffscreenRenderer next =
                 OffscreenRenderer.open(
-                        model, settings.api(), d.screenWidth(), d.screenHeight(), 0, fixedBlend);
+                        model,
+                        settings.api(),
+                        d.screenWidth(),
+                        d.screenHeight(),
+                        0,
+                        fixedBlend,
+                        settings.framing());
         if (renderer != null) {
             renderer.close();
         }

@@ -14,6 +14,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 
@@ -75,6 +76,17 @@ public final class ContactSheet {
      */
     public static BufferedImage render(
             MorphMesh model, GlApi api, int cellW, int cellH, double yawDegrees) {
+        return render(model, api, cellW, cellH, yawDegrees, Framing.HEAD);
+    }
+
+    /** Renders the sheet with the camera framing each cell as {@code framing} says. */
+    public static BufferedImage render(
+            MorphMesh model,
+            GlApi api,
+            int cellW,
+            int cellH,
+            double yawDegrees,
+            Framing framing) {
         List<String> labels = labels(model);
         int n = labels.size();
         int cols = columns(n);
@@ -100,7 +112,8 @@ public final class ContactSheet {
         BufferedImage sheet =
                 new BufferedImage((int) sheetW, (int) sheetH, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = sheet.createGraphics();
-        try (OffscreenRenderer r = OffscreenRenderer.open(model, api, cellW, cellH, yawDegrees)) {
+        try (OffscreenRenderer r = OffscreenRenderer.open(
+                        model, api, cellW, cellH, yawDegrees, api != GlApi.ES2, framing)) {
             g.setColor(Color.WHITE);
             g.fillRect(0, 0, sheet.getWidth(), sheet.getHeight());
             g.setRenderingHint(
@@ -133,7 +146,20 @@ public final class ContactSheet {
     /** Renders the sheet and writes it as a PNG, atomically (see {@link #writePng}). */
     public static void write(MorphMesh model, Path png, GlApi api, int cellW, int cellH, double yaw)
             throws IOException {
-        writePng(render(model, api, cellW, cellH, yaw), png);
+        write(model, png, api, cellW, cellH, yaw, Framing.HEAD);
+    }
+
+    /** As above, with the camera framing each cell as {@code framing} says. */
+    public static void write(
+            MorphMesh model,
+            Path png,
+            GlApi api,
+            int cellW,
+            int cellH,
+            double yaw,
+            Framing framing)
+            throws IOException {
+        writePng(render(model, api, cellW, cellH, yaw, framing), png);
     }
 
     /**

@@ -91,7 +91,22 @@ public final class OffscreenRenderer implements AutoCloseable {
             int height,
             double yawDegrees,
             boolean fixedPoint) {
-        FaceCamera camera = new FaceCamera(model.base().bounds(), yawDegrees);
+        return open(model, api, width, height, yawDegrees, fixedPoint, Framing.HEAD);
+    }
+
+    /**
+     * As above, with the camera framing the model as {@code framing} says (the CLI's {@code
+     * --framing}; {@link Framing#FACE} is what render, say, model sheet and bench use by default).
+     */
+    public static OffscreenRenderer open(
+            MorphMesh model,
+            GlApi api,
+            int width,
+            int height,
+            double yawDegrees,
+            boolean fixedPoint,
+            Framing framing) {
+        FaceCamera camera = FaceCamera.of(model, framing, yawDegrees);
         FaceRenderer r =
                 api == GlApi.ES2
                         ? new Es2Renderer(model, PoseBlends.floatBlend(model, fixedPoint), camera)
