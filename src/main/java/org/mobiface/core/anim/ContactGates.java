@@ -9,8 +9,10 @@ package org.mobiface.core.anim;
  *
  * <p>The gates of the two neighbours are applied first and the gate of the segment holding t last,
  * so inside a contact phone its own target is exactly 1 and every other viseme 0, even when the
- * neighbour is a contact too (m f, p v b); ramps stop at neighbouring centres, so two ramps never
- * overlap. Convex mixing keeps each weight in [0,1] and the sum at most 1. Used by the coarticulated
+ * neighbour is a contact too; ramps stop at neighbouring centres, so two ramps never overlap. Two
+ * adjacent contacts with different targets (m f, p v) hand over directly within {@link
+ * #HANDOVER_SECONDS} of their boundary, one target easing into the other (the lips go from closed
+ * to the teeth without a jump; those few milliseconds are neither contact in full). Convex mixing keeps each weight in [0,1] and the sum at most 1. Used by the coarticulated
  * and the smooth tracks; linear stays the paper's equations.
  *
  * <p>Immutable and thread-safe; {@link #apply} allocates nothing.
@@ -22,6 +24,14 @@ final class ContactGates {
     private final double[] holdHi;
     private final double[] rampIn;
     private final double[] rampOut;
+    private final double[] crossNext; // half-width of the hand-over to a next contact, or 0
+
+    /**
+     * Two contacts in a row with different targets (m f, p v) hand over directly, one target to
+     * the other, over at most this on each side of their shared boundary (and at most a quarter of
+     * either phone), so the lips move from closed to the teeth without a jump in the weights.
+     */
+    static final double HANDOVER_SECONDS = 0.015;
 
     ContactGates(VisemeSegments segments) {
         this.seg = segments;
@@ -31,6 +41,7 @@ final class ContactGates {
         holdHi = new double[n];
         rampIn = new double[n];
         rampOut = new double[n];
+        crossNext = new double[n];
         for (int i = 0; i < n; i++) {
             PhoneClass c = segments.phoneClass[i];
             if (!c.guaranteesContact()) {
@@ -45,6 +56,15 @@ final class ContactGates {
             holdHi[i] = centre + hold;
             rampIn[i] = Math.min(c.contactRampSeconds, holdLo[i] - prevCentre);
             rampOut[i] = Math.min(c.contactRampSeconds, nextCentre - holdHi[i]);
+            if (i > 0 && contact[i - 1] && segments.target[i - 1] != segments.target[i]) {
+                crossNext[i - 1] =
+                        Math.min(
+                                HANDOVER_SECONDS,
+                                0.25
+                                        * Math.min(
+                                                segments.end[i - 1] - segments.start[i - 1],
+                                                segments.end[i] - segments.start[i]));
+            }
         }
     }
 
@@ -68,7 +88,30 @@ final class ContactGates {
             free *= gate(i + 1, t, out, visemeCount);
         }
         free *= gate(i, t, out, visemeCount);
+        if (i > 0 && crossNext[i - 1] > 0 && t - seg.start[i] < crossNext[i - 1]) {
+            handOver(i - 1, t, out, visemeCount);
+            return 1f;
+        }
+        if (crossNext[i] > 0 && seg.end[i] - t < crossNext[i]) {
+            handOver(i, t, out, visemeCount);
+            return 1f;
+        }
         return (float) (1 - free);
+    }
+
+    /** Between contact a and contact a + 1: (1 − s)·e_a + s·e_(a+1), s eased across the boundary. */
+    private void handOver(int a, double t, float[] out, int visemeCount) {
+        double x = crossNext[a];
+        double s = EnvelopeTrack.smoothstep((t - (seg.end[a] - x)) / (2 * x));
+        for (int v = 0; v < visemeCount; v++) {
+            out[v] = 0f;
+        }
+        if (seg.target[a] >= 0) {
+            out[seg.target[a]] = (float) (1 - s);
+        }
+        if (seg.target[a + 1] >= 0) {
+            out[seg.target[a + 1]] += (float) s;
+        }
     }
 
     /** Mixes segment s's gate into the weights; returns 1 − g. */

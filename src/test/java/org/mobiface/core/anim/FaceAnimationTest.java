@@ -21,14 +21,23 @@ class FaceAnimationTest {
     private static final int V = 16;
 
     @Test
-    void targetsAreVisemesThenEmotionsThenBlink() {
+    void targetsAreVisemesThenEmotionsThenBlinkThenTheLipsTogetherVariants() {
         FaceAnimation a =
                 TestUtterances.animate(TestUtterances.of("pau", 100), AnimationOptions.defaults());
-        assertEquals(V + 7, a.targetCount());
+        assertEquals(V + 13, a.targetCount());
         assertEquals("viseme1", a.targetNames().get(0));
         assertEquals(
                 List.of("anger", "disgust", "joy", "fear", "surprise", "sadness", "blink"),
                 a.targetNames().subList(V, V + 7));
+        assertEquals(
+                List.of(
+                        "angerClosed",
+                        "disgustClosed",
+                        "joyClosed",
+                        "fearClosed",
+                        "surpriseClosed",
+                        "sadnessClosed"),
+                a.targetNames().subList(V + 7, V + 13));
         assertEquals(V + 2, a.targetIndex("joy"));
         assertEquals(-1, a.targetIndex("neutral"));
     }

@@ -30,6 +30,25 @@ class KeyframeVisemeTrackTest {
                             .blink(false)
                             .build());
 
+    private static final int V5 = 4; // viseme5: t
+
+    // The same keys with a /t/, which holds no contact: smooth is then eased linear exactly.
+    private static final FaceAnimation LINEAR_T =
+            TestUtterances.animate(
+                    TestUtterances.of("pau", 100, "t", 80, "aa", 220, "pau", 100),
+                    AnimationOptions.builder()
+                            .interpolation(InterpolationMode.LINEAR)
+                            .blink(false)
+                            .build());
+
+    private static final FaceAnimation SMOOTH_T =
+            TestUtterances.animate(
+                    TestUtterances.of("pau", 100, "t", 80, "aa", 220, "pau", 100),
+                    AnimationOptions.builder()
+                            .interpolation(InterpolationMode.SMOOTH)
+                            .blink(false)
+                            .build());
+
     private static float[] at(FaceAnimation a, double t) {
         float[] w = new float[a.targetCount()];
         a.evaluate(t, w);
@@ -102,34 +121,46 @@ class KeyframeVisemeTrackTest {
     void smoothMatchesLinearAtKeyframesAndHalfway() {
         double[] keys = {0.0, 0.1, 0.18, 0.4, 0.5};
         for (double k : keys) {
-            float[] l = at(LINEAR, k);
-            float[] s = at(SMOOTH, k);
+            float[] l = at(LINEAR_T, k);
+            float[] s = at(SMOOTH_T, k);
             for (int i = 0; i < 16; i++) {
                 assertEquals(l[i], s[i], 1e-6, "t=" + k + " viseme" + (i + 1));
             }
         }
         // smoothstep(0.5) = 0.5, smoothstep(0.25) = 0.15625
-        assertOnly(at(SMOOTH, 0.14), V3, 0.5, V2, 0.5);
-        assertOnly(at(SMOOTH, 0.12), V3, 1 - 0.15625, V2, 0.15625);
+        assertOnly(at(SMOOTH_T, 0.14), V5, 0.5, V2, 0.5);
+        assertOnly(at(SMOOTH_T, 0.12), V5, 1 - 0.15625, V2, 0.15625);
     }
 
     @Test
     void smoothIsMonotoneBetweenKeyframes() {
-        // viseme3 falls and viseme2 rises between 0.1 and 0.18; viseme2 falls until 0.4.
+        // viseme5 falls and viseme2 rises between 0.1 and 0.18; viseme2 falls until 0.4.
         float prev3 = 2;
         float prev2 = -1;
         for (int i = 0; i <= 400; i++) {
-            float[] w = at(SMOOTH, 0.1 + 0.08 * i / 400);
-            assertTrue(w[V3] <= prev3 && w[V2] >= prev2, "at step " + i);
-            prev3 = w[V3];
+            float[] w = at(SMOOTH_T, 0.1 + 0.08 * i / 400);
+            assertTrue(w[V5] <= prev3 && w[V2] >= prev2, "at step " + i);
+            prev3 = w[V5];
             prev2 = w[V2];
         }
         float prev = 2;
         for (int i = 0; i <= 400; i++) {
-            float[] w = at(SMOOTH, 0.18 + 0.22 * i / 400);
+            float[] w = at(SMOOTH_T, 0.18 + 0.22 * i / 400);
             assertTrue(w[V2] <= prev, "at step " + i);
             prev = w[V2];
         }
-        assertEquals(1f, at(SMOOTH, 0.18)[V2], 1e-6);
+        assertEquals(1f, at(SMOOTH_T, 0.18)[V2], 1e-6);
+    }
+
+    @Test
+    void smoothHoldsTheClosureOverTheWholePhoneAndLinearStaysThePaper() {
+        // /m/ from 0.100 to 0.180: smooth holds viseme3 at 1 throughout, every other viseme 0.
+        for (int i = 0; i <= 80; i++) {
+            assertOnly(at(SMOOTH, 0.1 + 0.08 * i / 80.0 - (i == 80 ? 1e-9 : 0)), V3, 1, V3, 0);
+        }
+        // and eases in before it, from the previous centre on (no jump)
+        assertTrue(at(SMOOTH, 0.07)[V3] > at(LINEAR, 0.07)[V3]);
+        // linear is still equations 1 and 2 inside the phone
+        assertOnly(at(LINEAR, 0.12), V3, 0.75, V2, 0.25);
     }
 }

@@ -43,7 +43,11 @@ class DefaultHeadTest {
         "sadness",
         "blink",
         "blinkLeft",
-        "blinkRight"
+        "blinkRight",
+        "angerClosed",
+        "disgustClosed",
+        "fearClosed",
+        "surpriseClosed"
     };
 
     static MorphMesh head;
@@ -372,7 +376,7 @@ class DefaultHeadTest {
         assertEquals(GOLDEN_HASH, String.format("%016x", hash(head)));
     }
 
-    static final String GOLDEN_HASH = "8d148da122b78f39";
+    static final String GOLDEN_HASH = "44127faeafb064ac";
 
     static long hash(MorphMesh m) {
         long h = 0xcbf29ce484222325L;
