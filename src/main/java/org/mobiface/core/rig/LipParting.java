@@ -1,4 +1,4 @@
-package org.mobiface.core.model;
+package org.mobiface.core.rig;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import org.mobiface.core.model.ModelFolder;
 
 /**
  * The lips-together roles of the six emotions ({@code joyClosed}, ..., {@code surpriseClosed}):
