@@ -235,7 +235,7 @@ public final class EmulatorSession {
         loop = l;
         long t0 = System.nanoTime();
         hudAt = t0;
-        note("space replay  1-6 emotions\nW wire  H hud  P pause  Esc");
+        note("space replay  1-6 emotions\nW wire  L level  H hud  P pause  Esc");
         try {
             l.run(() -> !quit && !(settings.exitWhenDone() && head.isDone()));
         } finally {

@@ -27,6 +27,7 @@ import org.junit.jupiter.params.provider.ValueSource;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.model.DefaultHead;
 import org.mobiface.emulator.gl.FaceCamera;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.export.FfprobeReport;
 
 /**
@@ -198,12 +199,83 @@ class RenderCommandTest {
     }
 
     /**
+     * Under surprise, whose jaw drop used to hold the lips 7 mm apart at every b/m/p, a sentence
+     * dense in lip contacts through {@code render}: no frame inside a b, m or p phone shows more
+     * mouth interior (teeth, cavity) in the mouth box than the closed mouth of the first frame,
+     * and the open vowels still show it.
+     */
+    @Test
+    void underSurpriseEveryBmpFrameShowsClosedLipsAndOpenVowelsShowTheInterior(
+            @TempDir Path work) throws Exception {
+        String text = "<speech><surprise>Bob's big map of five vivid fjords.</surprise></speech>";
+        CliProcess r =
+                CliProcess.run(
+                        work,
+                        "render",
+                        "--text",
+                        text,
+                        "-o",
+                        "s.mp4",
+                        "--frames",
+                        "f",
+                        "--lod",
+                        "18612",
+                        "-q");
+        assertEquals(0, r.exitCode, r.stderr);
+        CliProcess t = CliProcess.run(work, "timeline", "--text", text, "-q", "-o", "s.json");
+        assertEquals(0, t.exitCode, t.stderr);
+        JsonNode tl = new ObjectMapper().readTree(work.resolve("s.json").toFile());
+        int[] box = mouthBox();
+        int[] rest = interior(ImageIO.read(work.resolve("f/frame-00000.png").toFile()), box);
+        int closures = 0;
+        int vowels = 0;
+        StringBuilder seen = new StringBuilder("rest " + rest[0] + "+" + rest[1] + "; ");
+        for (JsonNode ph : tl.path("phonemes")) {
+            String phone = ph.path("phone").asText();
+            boolean closure = phone.equals("b") || phone.equals("m") || phone.equals("p");
+            boolean vowel = phone.equals("aa") || phone.equals("ay") || phone.equals("ae");
+            if (!closure && !vowel) {
+                continue;
+            }
+            double start = ph.path("start").asDouble();
+            double end = ph.path("end").asDouble();
+            for (int k = (int) Math.ceil(start * FPS); k < end * FPS; k++) {
+                int[] in =
+                        interior(
+                                ImageIO.read(
+                                        work.resolve(
+                                                        String.format(
+                                                                Locale.ROOT,
+                                                                "f/frame-%05d.png",
+                                                                k))
+                                                .toFile()),
+                                box);
+                seen.append(phone).append('@').append(k).append(' ');
+                seen.append(in[0]).append('+').append(in[1]).append("; ");
+                if (closure) {
+                    assertTrue(
+                            in[0] <= rest[0] + 2 && in[1] <= rest[1] + 8,
+                            "mouth interior at " + phone + " frame " + k + ": " + seen);
+                    closures++;
+                } else if (k > start * FPS + 1) {
+                    // past the first frame of the vowel, the jaw is down
+                    assertTrue(
+                            in[0] + in[1] > rest[0] + rest[1] + 30,
+                            "no interior at " + phone + " frame " + k + ": " + seen);
+                    vowels++;
+                }
+            }
+        }
+        assertTrue(closures >= 6 && vowels >= 2, closures + " closure frames: " + seen);
+    }
+
+    /**
      * {x0, y0, x1, y1}: the mouth of the default head in a 240x320 frontal frame, from the neutral
      * positions of the inner lip midpoints (2.2, 2.3) and the lip corners (8.3, 8.4).
      */
     private static int[] mouthBox() {
         MorphMesh head = DefaultHead.generate();
-        FaceCamera camera = new FaceCamera(head.base().bounds(), 0);
+        FaceCamera camera = FaceCamera.of(head, Framing.FACE, 0);
         double[] up = project(head, camera, "2.2");
         double[] low = project(head, camera, "2.3");
         double[] left = project(head, camera, "8.3");

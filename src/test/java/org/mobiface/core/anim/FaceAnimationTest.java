@@ -220,4 +220,35 @@ class FaceAnimationTest {
         a.evaluate(0.05, w);
         assertEquals(0.5f, w[2], 1e-6f);
     }
+
+    /**
+     * The emulator's preview keys (issue 9): under paper the overlay is followed by the paper's
+     * rule again, so the sum of all weights stays at most 1 with a full preview during speech;
+     * under layered the previewed emotion reads at the preview's level. The lips-together split
+     * after it keeps both.
+     */
+    @Test
+    void anEmotionPreviewUnderPaperKeepsTheSumOfAllWeightsAtMostOne() {
+        for (long seed = 0; seed < 10; seed++) {
+            Utterance u = TestUtterances.random(seed);
+            FaceAnimation paper =
+                    TestUtterances.animate(
+                            u, AnimationOptions.builder().blend(BlendMode.PAPER).build());
+            FaceAnimation layered = TestUtterances.animate(u, AnimationOptions.defaults());
+            int surprise = paper.targetIndex("surprise");
+            int closed = paper.targetIndex("surpriseClosed");
+            float[] w = new float[paper.targetCount()];
+            for (double t = 0; t < paper.durationSeconds(); t += 0.013) {
+                paper.evaluate(t, w, surprise, 1f);
+                double sum = 0;
+                for (float x : w) {
+                    assertTrue(x >= 0 && x <= 1, "weight " + x);
+                    sum += x;
+                }
+                assertTrue(sum <= 1 + 1e-5, "paper sum with the preview at " + t + ": " + sum);
+                layered.evaluate(t, w, surprise, 1f);
+                assertEquals(1f, w[surprise] + w[closed], 1e-5f, "layered preview at " + t);
+            }
+        }
+    }
 }

@@ -4,8 +4,17 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.mesh.MorphTarget;
+import org.mobiface.core.model.DefaultHead;
+import org.mobiface.emulator.DeviceProfile;
+import org.mobiface.export.ModelFiles;
 
 class FaceCameraTest {
     private static final float[] BOX = {-0.08f, -0.11f, -0.09f, 0.08f, 0.11f, 0.09f};
@@ -107,5 +116,74 @@ class FaceCameraTest {
                                     Float.POSITIVE_INFINITY, 0, 0, Float.NEGATIVE_INFINITY, 0, 0
                                 },
                                 0));
+    }
+
+    /**
+     * The face framing (issue 9): on every shipped profile, the projected brows (4.1-4.6, the
+     * highest) and chin (2.1) span at least half the screen height, and every vertex of the
+     * default head, neutral and in every target at weight 1, projects inside the frame; at the
+     * master and at the N95's levels (922, 304). Today's framing (head) spans about a third.
+     */
+    @Test
+    void theFaceFramingFillsHalfTheScreenWithTheWholeHeadInside() throws Exception {
+        List<MorphMesh> models = new ArrayList<>();
+        models.add(DefaultHead.generate());
+        for (int lod : new int[] {922, 304}) {
+            models.add(
+                    ModelFiles.read(
+                            Path.of("assets", "lod", "default-head-" + lod + ".mfm"),
+                            new ArrayList<>()));
+        }
+        for (String device : new String[] {"nokia-n95", "generic-es2", "desktop"}) {
+            DeviceProfile d = DeviceProfile.find(device);
+            int w = d.screenWidth();
+            int h = d.screenHeight();
+            for (MorphMesh m : models) {
+                String at = device + " " + m.base().triangleCount() + " triangles";
+                double face = browsToChin(FaceCamera.of(m, Framing.FACE, 0), m, w, h);
+                assertTrue(face >= 0.5, at + ": brows to chin " + face);
+                assertTrue(
+                        browsToChin(FaceCamera.of(m, Framing.HEAD, 0), m, w, h) < 0.4,
+                        at + ": head framing");
+                FaceCamera cam = FaceCamera.of(m, Framing.FACE, 0);
+                double[] px = new double[2];
+                float[] base = m.base().positionsView();
+                List<float[]> poses = new ArrayList<>();
+                poses.add(base);
+                for (MorphTarget t : m.targets()) {
+                    float[] q = base.clone();
+                    int[] v = t.verticesView();
+                    float[] dd = t.positionDeltasView();
+                    for (int i = 0; i < v.length; i++) {
+                        for (int k = 0; k < 3; k++) {
+                            q[3 * v[i] + k] += dd[3 * i + k];
+                        }
+                    }
+                    poses.add(q);
+                }
+                for (float[] q : poses) {
+                    for (int i = 0; i < q.length; i += 3) {
+                        cam.project(q[i], q[i + 1], q[i + 2], w, h, px);
+                        assertTrue(
+                                px[0] >= 0 && px[0] <= w && px[1] >= 0 && px[1] <= h,
+                                at + ": vertex " + i / 3 + " at " + px[0] + ", " + px[1]);
+                    }
+                }
+            }
+        }
+    }
+
+    private static double browsToChin(FaceCamera cam, MorphMesh m, int w, int h) {
+        float[] p = m.base().positionsView();
+        double[] px = new double[2];
+        double top = Double.MAX_VALUE;
+        for (String id : new String[] {"4.1", "4.2", "4.3", "4.4", "4.5", "4.6"}) {
+            int v = m.featurePoints().get(id).vertex();
+            cam.project(p[3 * v], p[3 * v + 1], p[3 * v + 2], w, h, px);
+            top = Math.min(top, px[1]);
+        }
+        int chin = m.featurePoints().get("2.1").vertex();
+        cam.project(p[3 * chin], p[3 * chin + 1], p[3 * chin + 2], w, h, px);
+        return (px[1] - top) / h;
     }
 }

@@ -78,7 +78,8 @@ class GoldenImagesTest {
     static void open() {
         head = DefaultHead.generate();
         for (GlApi api : APIS) {
-            RENDERERS.put(api, OffscreenRenderer.open(head, api, W, H, 0));
+            RENDERERS.put(
+                    api, OffscreenRenderer.open(head, api, W, H, 0, api != GlApi.ES2, Framing.FACE));
         }
     }
 
