@@ -92,21 +92,16 @@ public final class FaceCamera {
      *     shows
      */
     public FaceCamera(float[] bounds, double yawDegrees) {
+        this(checked(bounds), yawDegrees, null, null);
+    }
+
+    private static float[] checked(float[] bounds) {
         for (int k = 0; k < 3; k++) {
             if (!(bounds[k + 3] >= bounds[k])) {
                 throw new IllegalArgumentException("empty or invalid bounds");
             }
-            target[k] = 0.5 * (bounds[k] + bounds[k + 3]);
-            halfExtent[k] = Math.max(1e-6, 0.5 * (bounds[k + 3] - bounds[k]));
         }
-        this.yawRadians = Math.toRadians(yawDegrees);
-        this.radius =
-                Math.sqrt(
-                        halfExtent[0] * halfExtent[0]
-                                + halfExtent[1] * halfExtent[1]
-                                + halfExtent[2] * halfExtent[2]);
-        this.headPoints = null;
-        this.faceBox = null;
+        return bounds;
     }
 
     private FaceCamera(float[] faceBox, float[] headPoints, double yawDegrees) {

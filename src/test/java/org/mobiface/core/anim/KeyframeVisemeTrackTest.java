@@ -14,40 +14,22 @@ class KeyframeVisemeTrackTest {
     private static final int V3 = 2; // viseme3: m
 
     // Keys: rest @0, viseme3 @0.100, viseme2 @0.180, rest @0.400, and the closing rest @0.500.
-    private static final FaceAnimation LINEAR =
-            TestUtterances.animate(
-                    TestUtterances.of("pau", 100, "m", 80, "aa", 220, "pau", 100),
-                    AnimationOptions.builder()
-                            .interpolation(InterpolationMode.LINEAR)
-                            .blink(false)
-                            .build());
+    private static final FaceAnimation LINEAR = animate("m", InterpolationMode.LINEAR);
 
-    private static final FaceAnimation SMOOTH =
-            TestUtterances.animate(
-                    TestUtterances.of("pau", 100, "m", 80, "aa", 220, "pau", 100),
-                    AnimationOptions.builder()
-                            .interpolation(InterpolationMode.SMOOTH)
-                            .blink(false)
-                            .build());
+    private static final FaceAnimation SMOOTH = animate("m", InterpolationMode.SMOOTH);
 
     private static final int V5 = 4; // viseme5: t
 
     // The same keys with a /t/, which holds no contact: smooth is then eased linear exactly.
-    private static final FaceAnimation LINEAR_T =
-            TestUtterances.animate(
-                    TestUtterances.of("pau", 100, "t", 80, "aa", 220, "pau", 100),
-                    AnimationOptions.builder()
-                            .interpolation(InterpolationMode.LINEAR)
-                            .blink(false)
-                            .build());
+    private static final FaceAnimation LINEAR_T = animate("t", InterpolationMode.LINEAR);
 
-    private static final FaceAnimation SMOOTH_T =
-            TestUtterances.animate(
-                    TestUtterances.of("pau", 100, "t", 80, "aa", 220, "pau", 100),
-                    AnimationOptions.builder()
-                            .interpolation(InterpolationMode.SMOOTH)
-                            .blink(false)
-                            .build());
+    private static final FaceAnimation SMOOTH_T = animate("t", InterpolationMode.SMOOTH);
+
+    private static FaceAnimation animate(String consonant, InterpolationMode mode) {
+        return TestUtterances.animate(
+                TestUtterances.of("pau", 100, consonant, 80, "aa", 220, "pau", 100),
+                AnimationOptions.builder().interpolation(mode).blink(false).build());
+    }
 
     private static float[] at(FaceAnimation a, double t) {
         float[] w = new float[a.targetCount()];
