@@ -38,8 +38,7 @@ public final class LodStartup {
         int height = Integer.parseInt(args[3]);
         BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
         try (OffscreenRenderer r =
-                OffscreenRenderer.open(
-                        model, GlApi.ES1, width, height, 0, true, Framing.FACE)) {
+                OffscreenRenderer.open(model, GlApi.ES1, width, height, 0, true, Framing.FACE)) {
             r.render(frames[0], image);
             long startup =
                     System.currentTimeMillis()

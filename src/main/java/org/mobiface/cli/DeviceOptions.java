@@ -1,9 +1,8 @@
 package org.mobiface.cli;
 
-import org.mobiface.emulator.gl.Framing;
-
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.emulator.DeviceProfile;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import picocli.CommandLine.Option;
 

@@ -81,12 +81,7 @@ public final class ContactSheet {
 
     /** Renders the sheet with the camera framing each cell as {@code framing} says. */
     public static BufferedImage render(
-            MorphMesh model,
-            GlApi api,
-            int cellW,
-            int cellH,
-            double yawDegrees,
-            Framing framing) {
+            MorphMesh model, GlApi api, int cellW, int cellH, double yawDegrees, Framing framing) {
         List<String> labels = labels(model);
         int n = labels.size();
         int cols = columns(n);
@@ -112,7 +107,8 @@ public final class ContactSheet {
         BufferedImage sheet =
                 new BufferedImage((int) sheetW, (int) sheetH, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = sheet.createGraphics();
-        try (OffscreenRenderer r = OffscreenRenderer.open(
+        try (OffscreenRenderer r =
+                OffscreenRenderer.open(
                         model, api, cellW, cellH, yawDegrees, api != GlApi.ES2, framing)) {
             g.setColor(Color.WHITE);
             g.fillRect(0, 0, sheet.getWidth(), sheet.getHeight());
@@ -151,13 +147,7 @@ public final class ContactSheet {
 
     /** As above, with the camera framing each cell as {@code framing} says. */
     public static void write(
-            MorphMesh model,
-            Path png,
-            GlApi api,
-            int cellW,
-            int cellH,
-            double yaw,
-            Framing framing)
+            MorphMesh model, Path png, GlApi api, int cellW, int cellH, double yaw, Framing framing)
             throws IOException {
         writePng(render(model, api, cellW, cellH, yaw, framing), png);
     }

@@ -1,9 +1,16 @@
 package org.mobiface.export;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 import java.util.Locale;
+import java.util.Set;
+import java.util.TreeSet;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
+import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.speech.TimedLabel;
 
 /**
@@ -106,12 +113,12 @@ public final class LipContacts {
         float[] base = model.base().positionsView();
         float[] drop = new float[base.length / 3];
         float most = 0;
-        for (org.mobiface.core.mesh.MorphTarget t : model.targets()) {
-            int k = java.util.Arrays.binarySearch(t.verticesView(), lip);
+        for (MorphTarget t : model.targets()) {
+            int k = Arrays.binarySearch(t.verticesView(), lip);
             float d = k >= 0 ? -t.positionDeltasView()[3 * k + 1] : 0;
             if (d > most) {
                 most = d;
-                java.util.Arrays.fill(drop, 0f);
+                Arrays.fill(drop, 0f);
                 int[] v = t.verticesView();
                 float[] delta = t.positionDeltasView();
                 for (int i = 0; i < v.length; i++) {
@@ -119,15 +126,15 @@ public final class LipContacts {
                 }
             }
         }
-        java.util.Set<Integer> skin = new java.util.TreeSet<>();
-        for (org.mobiface.core.mesh.MeshPart p : model.base().parts()) {
+        Set<Integer> skin = new TreeSet<>();
+        for (MeshPart p : model.base().parts()) {
             if (p.name().equals("skin")) {
                 for (int i = 0; i < p.indexCount(); i++) {
                     skin.add(p.index(i));
                 }
             }
         }
-        java.util.List<Integer> out = new java.util.ArrayList<>();
+        List<Integer> out = new ArrayList<>();
         for (int v : skin) {
             double dx = base[3 * v] - base[3 * lip];
             double dy = base[3 * v + 1] - base[3 * lip + 1];
@@ -144,8 +151,8 @@ public final class LipContacts {
     }
 
     /**
-     * Measures a performance on a model that has the feature points 2.2, 2.3, 8.3, 8.4 and 9.10 (the
-     * default head at any level).
+     * Measures a performance on a model that has the feature points 2.2, 2.3, 8.3, 8.4 and 9.10
+     * (the default head at any level).
      */
     public static LipContacts measure(Performance p, MorphMesh model, int fps) {
         MouthOfModel mouth = new MouthOfModel(model, lowerLip(model), "9.10");

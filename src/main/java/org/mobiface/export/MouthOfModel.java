@@ -15,10 +15,9 @@ import org.mobiface.core.rig.TargetBinding;
  *
  * <p>Only the four lip points the metrics read (2.2, 2.3, 8.3, 8.4), plus any further feature
  * points and vertices a caller asks for, are blended each frame ({@link FloatBlender#ofVertices}):
- * a frame costs a few multiply-adds per target instead of a blend of the
- * whole mesh, with the same sums and the same skip of tiny weights as the renderer's blend. The
- * other vertices keep their neutral positions, which the metrics never read. Not thread-safe
- * (scratch arrays).
+ * a frame costs a few multiply-adds per target instead of a blend of the whole mesh, with the same
+ * sums and the same skip of tiny weights as the renderer's blend. The other vertices keep their
+ * neutral positions, which the metrics never read. Not thread-safe (scratch arrays).
  */
 public final class MouthOfModel implements TimelineWriter.MouthProbe {
     private static final String[] LIP_POINTS = {"2.2", "2.3", "8.3", "8.4"};

@@ -117,7 +117,9 @@ final class CliProcess {
                     in.write(stdin);
                 }
             }
-            if (!p.waitFor(120, TimeUnit.SECONDS)) {
+            // Only a real hang: the face framing covers about twice the pixels it did, and on a
+            // shared, loaded machine llvmpipe renders the master's 118 frames in minutes.
+            if (!p.waitFor(300, TimeUnit.SECONDS)) {
                 p.destroyForcibly();
                 throw new AssertionError(
                         main.getSimpleName() + " " + String.join(" ", args) + " hung");

@@ -201,12 +201,12 @@ class RenderCommandTest {
     /**
      * Under surprise, whose jaw drop used to hold the lips 7 mm apart at every b/m/p, a sentence
      * dense in lip contacts through {@code render}: no frame inside a b, m or p phone shows more
-     * mouth interior (teeth, cavity) in the mouth box than the closed mouth of the first frame,
-     * and the open vowels still show it.
+     * mouth interior (teeth, cavity) in the mouth box than the closed mouth of the first frame, and
+     * the open vowels still show it.
      */
     @Test
-    void underSurpriseEveryBmpFrameShowsClosedLipsAndOpenVowelsShowTheInterior(
-            @TempDir Path work) throws Exception {
+    void underSurpriseEveryBmpFrameShowsClosedLipsAndOpenVowelsShowTheInterior(@TempDir Path work)
+            throws Exception {
         String text = "<speech><surprise>Bob's big map of five vivid fjords.</surprise></speech>";
         CliProcess r =
                 CliProcess.run(
@@ -245,9 +245,7 @@ class RenderCommandTest {
                                 ImageIO.read(
                                         work.resolve(
                                                         String.format(
-                                                                Locale.ROOT,
-                                                                "f/frame-%05d.png",
-                                                                k))
+                                                                Locale.ROOT, "f/frame-%05d.png", k))
                                                 .toFile()),
                                 box);
                 seen.append(phone).append('@').append(k).append(' ');

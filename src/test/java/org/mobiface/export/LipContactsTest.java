@@ -55,7 +55,9 @@ class LipContactsTest {
         synth.allocate();
         for (String e : EMOTIONS) {
             for (String i : new String[] {"1.0", "0.5"}) {
-                speak(e + " " + i, "<" + e + " intensity=\"" + i + "\">" + SENTENCE + "</" + e + ">");
+                speak(
+                        e + " " + i,
+                        "<" + e + " intensity=\"" + i + "\">" + SENTENCE + "</" + e + ">");
             }
         }
         speak(
@@ -83,8 +85,7 @@ class LipContactsTest {
         String xml = "<speech>" + body + "</speech>";
         SPOKEN.put(
                 name,
-                synth.speak(
-                        ScriptParser.parse(name, xml.getBytes(StandardCharsets.UTF_8)), null));
+                synth.speak(ScriptParser.parse(name, xml.getBytes(StandardCharsets.UTF_8)), null));
     }
 
     private static Performance perform(String name, InterpolationMode i, BlendMode b) {
@@ -215,8 +216,7 @@ class LipContactsTest {
                 String at = emotion + " at " + t;
                 switch (emotion) {
                     case "joy 1.0" -> assertTrue(corners > 2 * rest83 + 0.002, at + " corners");
-                    case "sadness 1.0" ->
-                            assertTrue(corners < 2 * rest83 - 0.002, at + " corners");
+                    case "sadness 1.0" -> assertTrue(corners < 2 * rest83 - 0.002, at + " corners");
                     default -> assertTrue(brows > neutralBrows + 0.004, at + " brows");
                 }
                 checked++;

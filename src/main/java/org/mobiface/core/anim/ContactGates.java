@@ -12,8 +12,9 @@ package org.mobiface.core.anim;
  * neighbour is a contact too; ramps stop at neighbouring centres, so two ramps never overlap. Two
  * adjacent contacts with different targets (m f, p v) hand over directly within {@link
  * #HANDOVER_SECONDS} of their boundary, one target easing into the other (the lips go from closed
- * to the teeth without a jump; those few milliseconds are neither contact in full). Convex mixing keeps each weight in [0,1] and the sum at most 1. Used by the coarticulated
- * and the smooth tracks; linear stays the paper's equations.
+ * to the teeth without a jump; those few milliseconds are neither contact in full). Convex mixing
+ * keeps each weight in [0,1] and the sum at most 1. Used by the coarticulated and the smooth
+ * tracks; linear stays the paper's equations.
  *
  * <p>Immutable and thread-safe; {@link #apply} allocates nothing.
  */
@@ -27,8 +28,8 @@ final class ContactGates {
     private final double[] crossNext; // half-width of the hand-over to a next contact, or 0
 
     /**
-     * Two contacts in a row with different targets (m f, p v) hand over directly, one target to
-     * the other, over at most this on each side of their shared boundary (and at most a quarter of
+     * Two contacts in a row with different targets (m f, p v) hand over directly, one target to the
+     * other, over at most this on each side of their shared boundary (and at most a quarter of
      * either phone), so the lips move from closed to the teeth without a jump in the weights.
      */
     static final double HANDOVER_SECONDS = 0.015;
@@ -99,7 +100,9 @@ final class ContactGates {
         return (float) (1 - free);
     }
 
-    /** Between contact a and contact a + 1: (1 − s)·e_a + s·e_(a+1), s eased across the boundary. */
+    /**
+     * Between contact a and contact a + 1: (1 − s)·e_a + s·e_(a+1), s eased across the boundary.
+     */
     private void handOver(int a, double t, float[] out, int visemeCount) {
         double x = crossNext[a];
         double s = EnvelopeTrack.smoothstep((t - (seg.end[a] - x)) / (2 * x));

@@ -119,7 +119,9 @@ public final class FaceAnimation {
                 o.blend());
     }
 
-    /** The lips-together variant of an emotion target: {@code surprise} -> {@code surpriseClosed}. */
+    /**
+     * The lips-together variant of an emotion target: {@code surprise} -> {@code surpriseClosed}.
+     */
     public static String closedTarget(String emotionTarget) {
         return emotionTarget + CLOSED_SUFFIX;
     }
@@ -167,8 +169,8 @@ public final class FaceAnimation {
      * emulator's preview keys): after the blend rule, {@code overlayEmotion} (an index into {@link
      * #targetNames()}, one of the six emotions, or -1 for none) becomes at least {@code level} and
      * the other emotions give way by {@code 1 − level}, so the preview reads clearly even under
-     * speech. Under {@link BlendMode#PAPER} the paper's rule is applied once more afterwards, so the
-     * sum of all weights stays at most 1 with the preview too. Allocates nothing.
+     * speech. Under {@link BlendMode#PAPER} the paper's rule is applied once more afterwards, so
+     * the sum of all weights stays at most 1 with the preview too. Allocates nothing.
      */
     public void evaluate(double seconds, float[] out, int overlayEmotion, float level) {
         double t = seconds > 0 ? Math.min(seconds, duration) : 0;

@@ -19,11 +19,11 @@ import org.mobiface.core.mesh.MorphTarget;
  *       it (a wide-open jaw) can touch the margin; full adds every target at weight 1.
  *   <li><b>face</b> ({@link #of}): the face box (brows to chin from the default head's feature
  *       points 4.1-4.6 and 2.1; for another model the box of the vertices its targets move) is
- *       aimed at and brought as close as the <i>head points</i> allow: every vertex within 1.5
- *       face heights of the face's centre, neutral and in every target at weight 1, must stay
- *       inside the viewport with a {@link #FACE_MARGIN} border. The closest such distance is found
- *       by bisection (the constraint is monotone in the distance), the aim then slides across the
- *       view so the head sits in the middle of what is free. Solved once per viewport size.
+ *       aimed at and brought as close as the <i>head points</i> allow: every vertex within 1.5 face
+ *       heights of the face's centre, neutral and in every target at weight 1, must stay inside the
+ *       viewport with a {@link #FACE_MARGIN} border. The closest such distance is found by
+ *       bisection (the constraint is monotone in the distance), the aim then slides across the view
+ *       so the head sits in the middle of what is free. Solved once per viewport size.
  * </ul>
  *
  * <p>Immutable and thread-safe (the per-size solution is an immutable value in a volatile field);
@@ -180,7 +180,8 @@ public final class FaceCamera {
         for (MorphTarget t : model.targets()) {
             float[] d = t.positionDeltasView();
             for (int i = 0; i < d.length; i += 3) {
-                largest = Math.max(largest, d[i] * d[i] + d[i + 1] * d[i + 1] + d[i + 2] * d[i + 2]);
+                largest =
+                        Math.max(largest, d[i] * d[i] + d[i + 1] * d[i + 1] + d[i + 2] * d[i + 2]);
             }
         }
         if (largest == 0) {
@@ -190,7 +191,10 @@ public final class FaceCamera {
             int[] v = t.verticesView();
             float[] d = t.positionDeltasView();
             for (int i = 0; i < v.length; i++) {
-                double m = d[3 * i] * d[3 * i] + d[3 * i + 1] * d[3 * i + 1] + d[3 * i + 2] * d[3 * i + 2];
+                double m =
+                        d[3 * i] * d[3 * i]
+                                + d[3 * i + 1] * d[3 * i + 1]
+                                + d[3 * i + 2] * d[3 * i + 2];
                 if (m >= 0.01 * largest) {
                     grow(box, p, v[i]);
                 }
@@ -303,9 +307,9 @@ public final class FaceCamera {
     }
 
     /**
-     * The face framing for one viewport: the closest distance from the face box's centre, along
-     * the view direction, at which the head points fit inside the viewport less its border, for
-     * some aim slid across the view (right and up); then the aim in the middle of the free range.
+     * The face framing for one viewport: the closest distance from the face box's centre, along the
+     * view direction, at which the head points fit inside the viewport less its border, for some
+     * aim slid across the view (right and up); then the aim in the middle of the free range.
      */
     private Solved solveFace(int width, int height) {
         double aspect = (double) width / Math.max(1, height);
@@ -363,9 +367,9 @@ public final class FaceCamera {
     }
 
     /**
-     * Whether every head point fits at distance d for some aim shifted by (sx, sy) across the
-     * view: a point at depth z = d − pz projects inside when |p − shift| ≤ k·z on each axis, an
-     * interval of shifts per point; the intersection, if not empty, gives shift its middle.
+     * Whether every head point fits at distance d for some aim shifted by (sx, sy) across the view:
+     * a point at depth z = d − pz projects inside when |p − shift| ≤ k·z on each axis, an interval
+     * of shifts per point; the intersection, if not empty, gives shift its middle.
      */
     private static boolean fits(
             double d, double[] px, double[] py, double[] pz, double kx, double ky, double[] shift) {

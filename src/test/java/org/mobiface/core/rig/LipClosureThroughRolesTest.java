@@ -50,8 +50,7 @@ class LipClosureThroughRolesTest {
             String xml =
                     "<speech><" + e + ">Bob's big map of five vivid fjords.</" + e + "></speech>";
             SPOKEN.add(
-                    synth.speak(
-                            ScriptParser.parse(e, xml.getBytes(StandardCharsets.UTF_8)), null));
+                    synth.speak(ScriptParser.parse(e, xml.getBytes(StandardCharsets.UTF_8)), null));
         }
     }
 

@@ -120,9 +120,9 @@ class FaceCameraTest {
 
     /**
      * The face framing (issue 9): on every shipped profile, the projected brows (4.1-4.6, the
-     * highest) and chin (2.1) span at least half the screen height, and every vertex of the
-     * default head, neutral and in every target at weight 1, projects inside the frame; at the
-     * master and at the N95's levels (922, 304). Today's framing (head) spans about a third.
+     * highest) and chin (2.1) span at least half the screen height, and every vertex of the default
+     * head, neutral and in every target at weight 1, projects inside the frame; at the master and
+     * at the N95's levels (922, 304). Today's framing (head) spans about a third.
      */
     @Test
     void theFaceFramingFillsHalfTheScreenWithTheWholeHeadInside() throws Exception {

@@ -45,9 +45,10 @@ import org.mobiface.core.model.DefaultHead;
  *       the whole-image figures would dilute (a mouth that opened, an eye that closed) fails.
  * </ul>
  *
- * Measured here (Mesa 22.3.6 llvmpipe): the ES 1.1 and ES 2.0 frames of one pose differ by MAE
- * 0.4-0.7, 38 dB, IoU 0.99, worst tile 7; neutral against viseme2 by MAE 3-4, 24 dB, worst tile
- * 105; neutral against joy by MAE 0.4-0.6, 35 dB, IoU 1.0, worst tile 25. {@link
+ * Measured here (Mesa 22.3.6 llvmpipe, the face framing that render uses): the ES 1.1 and ES 2.0
+ * frames of one pose differ by a worst tile of 6.8 (neutral), 9.0 (viseme2) and 12.0 (joy);
+ * different poses by at least 33.6 (joy against neutral; viseme2 against either about 94). With the
+ * older head framing the figures were 7 against 25, and the bar was 10. {@link
  * #theToleranceIsLooseForRenderingAndTightForPoses} keeps the bar between the two.
  *
  * <p>Regenerate after an intended change of the head or the renderers with {@code xvfb-run -a mvn
@@ -60,7 +61,7 @@ class GoldenImagesTest {
     static final double MAX_CHANNEL_MAE = 2.0;
     static final double MIN_PSNR = 30.0;
     static final double MIN_IOU = 0.98;
-    static final double MAX_TILE_MAE = 10.0;
+    static final double MAX_TILE_MAE = 18.0;
     static final int TILE = 16;
 
     private static final int W = 240;
@@ -79,7 +80,8 @@ class GoldenImagesTest {
         head = DefaultHead.generate();
         for (GlApi api : APIS) {
             RENDERERS.put(
-                    api, OffscreenRenderer.open(head, api, W, H, 0, api != GlApi.ES2, Framing.FACE));
+                    api,
+                    OffscreenRenderer.open(head, api, W, H, 0, api != GlApi.ES2, Framing.FACE));
         }
     }
 
