@@ -61,7 +61,7 @@ final class BenchContactsCommand implements Callable<Integer> {
             throw InvalidInputException.inField(
                     "command line", "--fps", "expected 1 to 240, got " + fps);
         }
-        Path file = script != null ? script : BenchCommand.home().resolve("examples/dialogue.xml");
+        Path file = script != null ? script : Main.home().resolve("examples/dialogue.xml");
         Script parsed = ScriptInput.read(file, null);
         SpeechOptions speech = new SpeechOptions();
         speech.voice = org.mobiface.speech.freetts.FreeTTSSynthesizer.DEFAULT_VOICE;

@@ -19,7 +19,7 @@ import org.mobiface.core.speech.TimedLabel;
  *
  * <ul>
  *   <li><b>closure</b>: a frame inside a b, m, p or em phone whose inner lips are at most {@link
- *       #CLOSED_OPEN} MNS0 apart ({@link org.mobiface.core.model.MouthMetrics#open});
+ *       #CLOSED_OPEN} MNS0 apart ({@link org.mobiface.core.mpeg4.MouthMetrics#open});
  *   <li><b>contact</b>: a frame inside an f or v phone where some vertex of the lower lip ({@link
  *       #lowerLip}) is within {@link #CONTACT_METRES} of the upper incisors' edge (9.10).
  * </ul>

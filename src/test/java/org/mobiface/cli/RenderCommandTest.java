@@ -24,8 +24,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.parallel.Isolated;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.model.DefaultHead;
 import org.mobiface.emulator.gl.FaceCamera;
 import org.mobiface.emulator.gl.Framing;
 import org.mobiface.export.FfprobeReport;
@@ -255,8 +255,9 @@ class RenderCommandTest {
                             in[0] <= rest[0] + 2 && in[1] <= rest[1] + 8,
                             "mouth interior at " + phone + " frame " + k + ": " + seen);
                     closures++;
-                } else if (k > start * FPS + 1) {
-                    // past the first frame of the vowel, the jaw is down
+                } else if (Math.abs(k / (double) FPS - 0.5 * (start + end)) < (end - start) / 6) {
+                    // the middle third of the vowel: the jaw is down (its edges ease into the
+                    // neighbouring closures)
                     assertTrue(
                             in[0] + in[1] > rest[0] + rest[1] + 30,
                             "no interior at " + phone + " frame " + k + ": " + seen);

@@ -10,7 +10,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
-import org.mobiface.core.model.ModelFolder;
+import org.mobiface.core.format.ModelFolder;
 
 /**
  * The lips-together roles of the six emotions ({@code joyClosed}, ..., {@code surpriseClosed}):
