@@ -15,6 +15,7 @@ import org.mobiface.emulator.EmulatorSession;
 import org.mobiface.emulator.EmulatorWindow;
 import org.mobiface.emulator.SpeechPlayer;
 import org.mobiface.emulator.gl.BareMeshDraw;
+import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.GlUnavailableException;
@@ -49,6 +50,7 @@ class LayeringTest {
                                                         EmulatorWindow.class,
                                                         SpeechPlayer.class,
                                                         GlApi.class,
+                                                        Framing.class,
                                                         GlInfo.class,
                                                         GlUnavailableException.class,
                                                         OffscreenRenderer.class,
@@ -65,7 +67,8 @@ class LayeringTest {
                 .should()
                 .dependOnClassesThat(
                         resideInAPackage("org.mobiface.emulator..")
-                                .and(not(belongToAnyOf(GlApi.class, OffscreenRenderer.class))))
+                                .and(not(belongToAnyOf(
+                                                GlApi.class, Framing.class, OffscreenRenderer.class))))
                 .because(
                         "exporters write files; the window, the session and the sound are not theirs")
                 .check(MAIN);
