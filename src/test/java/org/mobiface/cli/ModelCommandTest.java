@@ -38,8 +38,10 @@ class ModelCommandTest {
         double widest = t.get("viseme2").get("open").asDouble();
         for (Iterator<Map.Entry<String, JsonNode>> it = t.fields(); it.hasNext(); ) {
             Map.Entry<String, JsonNode> e = it.next();
+            // viseme8 (f, v) sets the lower lip behind the upper one, on the upper incisors'
+            // edge: its inner midpoint rises above the upper lip's by design (docs/animation.md).
             assertTrue(
-                    e.getValue().get("open").asDouble() >= -0.005,
+                    e.getKey().equals("viseme8") || e.getValue().get("open").asDouble() >= -0.005,
                     e.getKey() + ": lips never cross");
             if (!e.getKey().equals("viseme2")) {
                 assertTrue(e.getValue().get("open").asDouble() < widest, e.getKey());
@@ -59,7 +61,7 @@ class ModelCommandTest {
         JsonNode info = json("model", "info", "--json");
         int triangles = info.get("triangles").asInt();
         assertTrue(triangles >= 5000 && triangles <= 20000, "master size " + triangles);
-        assertEquals(26, info.get("targets").size());
+        assertEquals(30, info.get("targets").size()); // 26 and four lips-together variants
         assertTrue(info.get("featurePoints").size() >= 20);
         assertEquals(0, info.get("missingRoles").size(), info.get("missingRoles").toString());
         JsonNode mem = info.get("memory");
@@ -115,7 +117,7 @@ class ModelCommandTest {
                 CliProcess.run(dir, "model", "sheet", "-o", "sheet.png", "--cell", "100x120");
         assertEquals(0, r.exitCode, r.stderr);
         BufferedImage sheet = ImageIO.read(dir.resolve("sheet.png").toFile());
-        // 26 cells (neutral and 25 targets) in rows of six: five rows.
+        // 30 cells (neutral and 29 targets) in rows of six: five rows.
         assertEquals(5, Math.round(sheet.getHeight() / (float) (120 + 20)), sheet.getHeight() + "");
         assertTrue(sheet.getWidth() >= 6 * 100, sheet.getWidth() + "");
     }
