@@ -67,8 +67,12 @@ class LayeringTest {
                 .should()
                 .dependOnClassesThat(
                         resideInAPackage("org.mobiface.emulator..")
-                                .and(not(belongToAnyOf(
-                                                GlApi.class, Framing.class, OffscreenRenderer.class))))
+                                .and(
+                                        not(
+                                                belongToAnyOf(
+                                                        GlApi.class,
+                                                        Framing.class,
+                                                        OffscreenRenderer.class))))
                 .because(
                         "exporters write files; the window, the session and the sound are not theirs")
                 .check(MAIN);
