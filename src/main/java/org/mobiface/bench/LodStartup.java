@@ -11,7 +11,7 @@ import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.Locale;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.gl.Framing;
+import org.mobiface.core.render.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 import org.mobiface.export.ModelFiles;

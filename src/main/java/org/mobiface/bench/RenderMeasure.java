@@ -6,10 +6,10 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.Framing;
 import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.BareMeshDraw;
-import org.mobiface.emulator.gl.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 

@@ -13,7 +13,7 @@ import org.mobiface.core.app.RenderLoop;
 import org.mobiface.core.app.RiggedScene;
 import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.gl.Framing;
+import org.mobiface.core.render.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -103,6 +103,7 @@ public final class EmulatorSession {
     private long hudFrames;
     private double fps;
     private GlInfo info;
+    private Runnable firstFrameShown;
 
     /**
      * @param levels the model at each level of detail, finest first (at least one)
@@ -169,6 +170,9 @@ public final class EmulatorSession {
                     new BufferedImage(
                             d.screenWidth(), d.screenHeight(), BufferedImage.TYPE_INT_RGB);
         }
+        if (firstFrameShown != null) {
+            window.whenFirstFrameShown(firstFrameShown);
+        }
         window.open();
         Throwable[] failure = new Throwable[1];
         long[] loopNanos = new long[1];
@@ -212,6 +216,14 @@ public final class EmulatorSession {
                 seconds > 0 ? frames / seconds : 0,
                 glPath(),
                 info);
+    }
+
+    /**
+     * Runs {@code r} once, on the AWT thread, when the window has shown its first frame. Call
+     * before {@link #run()}.
+     */
+    public void whenFirstFrameShown(Runnable r) {
+        firstFrameShown = r;
     }
 
     /** Ends the session after the current frame. Any thread. */

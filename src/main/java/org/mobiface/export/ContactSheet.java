@@ -14,7 +14,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
-import org.mobiface.emulator.gl.Framing;
+import org.mobiface.core.render.Framing;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.OffscreenRenderer;
 

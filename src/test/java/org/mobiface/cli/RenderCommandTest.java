@@ -26,8 +26,8 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.emulator.gl.FaceCamera;
-import org.mobiface.emulator.gl.Framing;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.Framing;
 import org.mobiface.export.FfprobeReport;
 
 /**
@@ -69,6 +69,11 @@ class RenderCommandTest {
                         "--gl-info");
         assertEquals(0, r.exitCode, r.stderr);
         assertTrue(r.stderr.contains("GLES1 (native ES)"), "renders on native GLES1: " + r.stderr);
+        // Every GL resource closed at exit: nothing on stderr but the program's own lines (JOGL
+        // reports EGL displays left open at its shutdown).
+        for (String line : r.errLines()) {
+            assertTrue(line.startsWith("mobiface: "), "not the program's own line: " + line);
+        }
         mp4 = dir.resolve("paper.mp4");
         wav = dir.resolve("paper.wav");
         frames = dir.resolve("frames");

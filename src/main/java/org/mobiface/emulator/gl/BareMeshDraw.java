@@ -16,6 +16,8 @@ import java.nio.FloatBuffer;
 import java.nio.ShortBuffer;
 import java.util.Objects;
 import org.mobiface.core.mesh.Mesh;
+import org.mobiface.core.render.DrawList;
+import org.mobiface.core.render.FaceCamera;
 
 /**
  * The baseline of the render benchmark: the least JOGL needs to put a mesh on an offscreen frame. A
@@ -95,6 +97,7 @@ public final class BareMeshDraw implements AutoCloseable {
 
     /** One frame: clear, draw the mesh, resolve, read back. */
     public void drawFrame() {
+        OpenDrawables.awaitExitIfExiting();
         if (closed) {
             throw new IllegalStateException("closed");
         }
@@ -109,7 +112,7 @@ public final class BareMeshDraw implements AutoCloseable {
     public void close() {
         if (!closed) {
             closed = true;
-            drawable.destroy();
+            OpenDrawables.destroy(drawable);
         }
     }
 

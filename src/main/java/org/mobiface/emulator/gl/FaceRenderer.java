@@ -2,6 +2,7 @@ package org.mobiface.emulator.gl;
 
 import com.jogamp.opengl.GL;
 import org.mobiface.core.app.FrameTimings;
+import org.mobiface.core.render.FaceCamera;
 
 /**
  * Draws one frame of a face model for given morph weights into whatever framebuffer is bound, in

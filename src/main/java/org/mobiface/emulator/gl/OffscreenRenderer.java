@@ -20,6 +20,8 @@ import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.FixedPointBlender;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.Framing;
 
 /**
  * Renders a face model without a window: a JOGL offscreen auto drawable (an FBO) on the real OpenGL
@@ -184,6 +186,7 @@ public final class OffscreenRenderer implements AutoCloseable {
                 drawable =
                         GLDrawableFactory.getFactory(profile)
                                 .createOffscreenAutoDrawable(null, caps, null, width, height);
+                OpenDrawables.add(drawable);
                 break;
             } catch (RuntimeException e) {
                 if (samples == 0) {
@@ -342,6 +345,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     }
 
     private void display() {
+        OpenDrawables.awaitExitIfExiting();
         if (closed) {
             throw new IllegalStateException("renderer closed");
         }
@@ -358,7 +362,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     public void close() {
         if (!closed) {
             closed = true;
-            drawable.destroy(); // runs dispose() with the context current
+            OpenDrawables.destroy(drawable); // runs dispose() with the context current
         }
     }
 
