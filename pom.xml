@@ -48,6 +48,14 @@
       <artifactId>freetts</artifactId>
       <version>${freetts.version}</version>
     </dependency>
+    <!-- Optional system libraries loaded at run time through JNA: libespeak-ng (GPL-3, other
+         languages) and PocketSphinx (phone recognition of recordings), both Debian packages, so
+         nothing of them is linked or shipped; JNA needs no C glue and finds a library by name. -->
+    <dependency>
+      <groupId>net.java.dev.jna</groupId>
+      <artifactId>jna</artifactId>
+      <version>5.17.0</version>
+    </dependency>
     <!-- Rendering: JOGL's OpenGL ES 1.x / 2.0 profiles. -->
     <dependency>
       <groupId>org.jogamp.gluegen</groupId>

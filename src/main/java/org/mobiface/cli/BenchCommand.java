@@ -40,7 +40,8 @@ import picocli.CommandLine.Option;
             BenchCommand.Render.class,
             BenchLodCommand.class,
             BenchContactsCommand.class,
-            BenchExportCommand.class
+            BenchExportCommand.class,
+            BenchLanguagesCommand.class
         })
 final class BenchCommand implements Runnable {
     @picocli.CommandLine.Spec picocli.CommandLine.Model.CommandSpec spec;
