@@ -14,6 +14,7 @@ import org.mobiface.core.app.RiggedScene;
 import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.render.Framing;
+import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.OffscreenRenderer;
@@ -137,6 +138,14 @@ public final class EmulatorSession {
         this.host = new MidletHost(head);
         this.onGlReady = onGlReady;
         this.fixedBlend = settings.device().blending() == DeviceProfile.Blending.FIXED;
+    }
+
+    /**
+     * How the model's targets play the animation's roles (the user's {@code --roles} file). Call
+     * before {@link #run}. The camera frames each level as {@link Settings#framing()} says.
+     */
+    public void bindWith(RoleMapping roles) {
+        scene.bindWith(roles);
     }
 
     /** The host of the talking head (its lifecycle: P pauses through it). */

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.function.Consumer;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.rig.RiggedAnimation;
+import org.mobiface.core.rig.RoleMapping;
 
 /**
  * The render loop's scene for a host that draws a model: the talking head's weights bound to the
@@ -36,6 +37,7 @@ public final class RiggedScene implements RenderLoop.Scene {
     // Render thread only.
     private int level = -1;
     private RiggedAnimation rig;
+    private volatile RoleMapping mapping;
 
     /**
      * @param levels the model at each level of detail, finest first (at least one)
@@ -65,6 +67,14 @@ public final class RiggedScene implements RenderLoop.Scene {
             n = Math.max(n, m.targets().size());
         }
         this.targetCount = n; // the longest level's; a shorter one ignores the tail
+    }
+
+    /**
+     * The user's role mapping ({@code --roles}), tried before the built-in tables for every level;
+     * set before the first frame.
+     */
+    public void bindWith(RoleMapping roles) {
+        this.mapping = roles;
     }
 
     /** The longest level's target count: the loop's weight array fits every level. */
@@ -100,7 +110,7 @@ public final class RiggedScene implements RenderLoop.Scene {
         }
         MorphMesh model = levels.get(w);
         onChange.toLevel(w, model);
-        rig = new RiggedAnimation(head.targetNames(), head::weightsAt, model, null);
+        rig = new RiggedAnimation(head.targetNames(), head::weightsAt, model, mapping);
         if (level < 0) {
             String warning = rig.warning("the face model");
             if (warning != null) {

@@ -1,6 +1,7 @@
 package org.mobiface.core.render;
 
 import org.mobiface.core.mesh.FeaturePoint;
+import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 
@@ -15,15 +16,18 @@ import org.mobiface.core.mesh.MorphTarget;
  * <ul>
  *   <li><b>head</b> and <b>full</b> ({@link #FaceCamera(float[], double)}): look at the centre of a
  *       box from the distance that fits it, with a 12 % margin, in the viewport's height and width
- *       as seen at the yaw. Head uses the neutral mesh's box, so targets that move vertices outside
- *       it (a wide-open jaw) can touch the margin; full adds every target at weight 1.
+ *       as seen at the yaw. Head uses the head a skinned avatar names ({@link
+ *       MorphMesh#headBounds()}), else the neutral mesh's box, so targets that move vertices
+ *       outside it (a wide-open jaw) can touch the margin; full adds every target at weight 1.
  *   <li><b>face</b> ({@link #of}): the face box (brows to chin from the default head's feature
- *       points 4.1-4.6 and 2.1; for another model the box of the vertices its targets move) is
- *       aimed at and brought as close as the <i>head points</i> allow: every vertex within 1.5 face
- *       heights of the face's centre, neutral and in every target at weight 1, must stay inside the
- *       viewport with a {@link #FACE_MARGIN} border. The closest such distance is found by
- *       bisection (the constraint is monotone in the distance), the aim then slides across the view
- *       so the head sits in the middle of what is free. Solved once per viewport size.
+ *       points 4.1-4.6 and 2.1) is aimed at and brought as close as the <i>head points</i> allow:
+ *       every vertex within 1.5 face heights of the face's centre, neutral and in every target at
+ *       weight 1, must stay inside the viewport with a {@link #FACE_MARGIN} border. The closest
+ *       such distance is found by bisection (the constraint is monotone in the distance), the aim
+ *       then slides across the view so the head sits in the middle of what is free. Solved once per
+ *       viewport size. A model without those points (an imported avatar) is framed as a box on its
+ *       head as {@link HeadBounds#of} finds it: the head joint, else the region its face targets
+ *       move.
  * </ul>
  *
  * <p>Immutable and thread-safe (the per-size solution is an immutable value in a volatile field);
@@ -127,78 +131,56 @@ public final class FaceCamera {
     public static FaceCamera of(MorphMesh model, Framing framing, double yawDegrees) {
         switch (framing) {
             case HEAD:
-                return new FaceCamera(model.base().bounds(), yawDegrees);
+                float[] head = model.headBounds();
+                return new FaceCamera(head != null ? head : model.base().bounds(), yawDegrees);
             case FULL:
                 return new FaceCamera(boundsOf(posedPoints(model)), yawDegrees);
             default:
-                float[] all = posedPoints(model);
                 float[] face = faceBox(model);
+                if (face == null) {
+                    // No brows and chin to frame on (an imported avatar): its head, as found.
+                    return new FaceCamera(HeadBounds.of(model), yawDegrees);
+                }
+                float[] all = posedPoints(model);
                 double cx = 0.5 * (face[0] + face[3]);
                 double cy = 0.5 * (face[1] + face[4]);
                 double cz = 0.5 * (face[2] + face[5]);
                 double reach = HEAD_REACH * Math.max(face[4] - face[1], face[3] - face[0]);
                 int n = 0;
-                float[] head = new float[all.length];
+                float[] near = new float[all.length];
                 for (int i = 0; i < all.length; i += 3) {
                     double dx = all[i] - cx;
                     double dy = all[i + 1] - cy;
                     double dz = all[i + 2] - cz;
                     if (dx * dx + dy * dy + dz * dz <= reach * reach) {
-                        System.arraycopy(all, i, head, n, 3);
+                        System.arraycopy(all, i, near, n, 3);
                         n += 3;
                     }
                 }
-                return new FaceCamera(face, java.util.Arrays.copyOf(head, n), yawDegrees);
+                return new FaceCamera(face, java.util.Arrays.copyOf(near, n), yawDegrees);
         }
     }
 
     /**
-     * The face box: for a model with the MPEG-4 brow points (4.1-4.6) and the chin (2.1), from the
-     * chin to the highest brow point and across the outer brows, at the depth of those points; for
-     * another model the box of every vertex some target moves by at least a tenth of the largest
-     * displacement of any target (where its face animates). The neutral box if it has no targets.
+     * The face box of a model with the MPEG-4 brow points (4.1-4.6) and the chin (2.1): from the
+     * chin to the highest brow point and across the outer brows, at the depth of those points; null
+     * for a model without them.
      */
     static float[] faceBox(MorphMesh model) {
         float[] p = model.base().positionsView();
         java.util.Map<String, FeaturePoint> fp = model.featurePoints();
         String[] ids = {"4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "2.1"};
-        boolean all = true;
         for (String id : ids) {
-            all &= fp.containsKey(id);
+            if (!fp.containsKey(id)) {
+                return null;
+            }
         }
         float[] box = {
             Float.MAX_VALUE, Float.MAX_VALUE, Float.MAX_VALUE,
             -Float.MAX_VALUE, -Float.MAX_VALUE, -Float.MAX_VALUE
         };
-        if (all) {
-            for (String id : ids) {
-                grow(box, p, fp.get(id).vertex());
-            }
-            return box;
-        }
-        double largest = 0;
-        for (MorphTarget t : model.targets()) {
-            float[] d = t.positionDeltasView();
-            for (int i = 0; i < d.length; i += 3) {
-                largest =
-                        Math.max(largest, d[i] * d[i] + d[i + 1] * d[i + 1] + d[i + 2] * d[i + 2]);
-            }
-        }
-        if (largest == 0) {
-            return model.base().bounds();
-        }
-        for (MorphTarget t : model.targets()) {
-            int[] v = t.verticesView();
-            float[] d = t.positionDeltasView();
-            for (int i = 0; i < v.length; i++) {
-                double m =
-                        d[3 * i] * d[3 * i]
-                                + d[3 * i + 1] * d[3 * i + 1]
-                                + d[3 * i + 2] * d[3 * i + 2];
-                if (m >= 0.01 * largest) {
-                    grow(box, p, v[i]);
-                }
-            }
+        for (String id : ids) {
+            grow(box, p, fp.get(id).vertex());
         }
         return box;
     }
