@@ -59,6 +59,19 @@ public final class HeadLevels {
      */
     static final double LIP_TOOTH_RADIUS = 0.006;
 
+    /**
+     * How far a target must lower the chin (feature point 2.1, model units: 3 mm) to count as
+     * opening the jaw for {@link #lipOverTeeth}.
+     */
+    static final double JAW_OPEN = 0.003;
+
+    /**
+     * Radius around the upper incisors' edge of the skin {@link #lipOverTeeth} keeps in the
+     * jaw-open poses (model units: 10 mm). At 6 mm the upper lip over the edge is a chord the edge
+     * pokes through at 304 triangles in viseme1.
+     */
+    static final double UPPER_LIP_RADIUS = 0.010;
+
     private HeadLevels() {}
 
     /**
@@ -246,26 +259,39 @@ public final class HeadLevels {
 
     /**
      * The skin vertices within {@link #LIP_TOOTH_RADIUS} of the upper incisors' edge (feature point
-     * 9.10) in f/v (viseme8), where the lower lip tucks under the upper teeth: locked while the
-     * teeth are part of the level, so the teeth stay behind the lip in every pose. Empty when the
-     * head has no such point, target or skin.
+     * 9.10) in f/v (viseme8), where the lower lip tucks under the upper teeth, and in every pose
+     * that opens the jaw (the chin, 2.1, lowered by at least {@link #JAW_OPEN}), where the upper
+     * lip is all that covers the teeth: locked while the teeth are part of the level, so the teeth
+     * stay behind the lips in every pose. Empty when the head has no such point, target or skin.
      */
     static int[] lipOverTeeth(MorphMesh master) {
         var fp = master.featurePoints().get("9.10");
+        var chin = master.featurePoints().get("2.1");
         MorphTarget fv = master.target("viseme8");
         MeshPart skin = part(master.base(), "skin");
         if (fp == null || fv == null || skin == null) {
             return new int[0];
         }
-        float[] p = PoseDistances.posed(master.base(), fv);
+        List<MorphTarget> poses = new ArrayList<>();
+        poses.add(fv);
+        for (int t = 0; chin != null && t < master.targets().size(); t++) {
+            // the chin lowered (-Y) by the target
+            if (master.targets().get(t) != fv && -delta(master, t, chin.vertex(), 1) >= JAW_OPEN) {
+                poses.add(master.targets().get(t));
+            }
+        }
         int e = fp.vertex();
         java.util.TreeSet<Integer> near = new java.util.TreeSet<>();
-        for (int i = 0; i < skin.indexCount(); i++) {
-            int v = skin.index(i);
-            double dx = p[3 * v] - p[3 * e], dy = p[3 * v + 1] - p[3 * e + 1];
-            double dz = p[3 * v + 2] - p[3 * e + 2];
-            if (dx * dx + dy * dy + dz * dz < LIP_TOOTH_RADIUS * LIP_TOOTH_RADIUS) {
-                near.add(v);
+        for (MorphTarget t : poses) {
+            double r = t == fv ? LIP_TOOTH_RADIUS : UPPER_LIP_RADIUS;
+            float[] p = PoseDistances.posed(master.base(), t);
+            for (int i = 0; i < skin.indexCount(); i++) {
+                int v = skin.index(i);
+                double dx = p[3 * v] - p[3 * e], dy = p[3 * v + 1] - p[3 * e + 1];
+                double dz = p[3 * v + 2] - p[3 * e + 2];
+                if (dx * dx + dy * dy + dz * dz < r * r) {
+                    near.add(v);
+                }
             }
         }
         int[] out = new int[near.size()];
@@ -274,6 +300,10 @@ public final class HeadLevels {
             out[k++] = v;
         }
         return out;
+    }
+
+       }
+        return 0;
     }
 
     /** Every level of {@link #PAPER_LEVELS}, morph-aware, finest first. */
