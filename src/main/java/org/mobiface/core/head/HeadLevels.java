@@ -302,10 +302,6 @@ public final class HeadLevels {
         return out;
     }
 
-       }
-        return 0;
-    }
-
     /** Every level of {@link #PAPER_LEVELS}, morph-aware, finest first. */
     public static List<MorphMesh> paperLevels(MorphMesh master) {
         List<MorphMesh> out = new ArrayList<>();
