@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.awt.image.BufferedImage;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.ArrayList;
@@ -258,6 +259,7 @@ class AvatarFixturesTest {
         for (String name :
                 new String[] {"ours-c", "oculus-c", "arkit-c", "vrm0-c", "vrm1-c", "vrm1-webp-c"}) {
             Path frames = Paths.get("target", "avatar-frames", name).toAbsolutePath();
+            Files.createDirectories(frames.getParent()); // writers make no missing folders
             CliProcess r =
                     CliProcess.run(
                             dir,
