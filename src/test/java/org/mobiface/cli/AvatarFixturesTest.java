@@ -338,7 +338,12 @@ class AvatarFixturesTest {
     /**
      * {@code timeline --model} on the ARKit avatar writes weights named by its own blend shapes
      * (jawOpen, mouthFunnel, ...); blended onto the avatar they open its mouth where the default
-     * head's timeline opens the default head's and keep it shut on b, m, p.
+     * head's timeline opens the default head's and keep it shut on b, m, p. At f and v the lips are
+     * neither open nor shut: the default head's lower lip rises behind the upper lip onto the
+     * incisors' edge (docs/animation.md, "Lip contacts under emotion"), so its signed {@code
+     * mouth.open} there is a depth with the lower lip above the upper (about -0.39 MNS0), not an
+     * opening; those frames are checked for the lower lip going in towards the teeth instead, and
+     * the openings are compared on the other frames.
      */
     @Test
     void arkitTimelineWeightsReproduceTheMouthOpenings() throws Exception {
@@ -388,7 +393,41 @@ class AvatarFixturesTest {
         }
         double max = Arrays.stream(open).max().orElse(0);
         assertTrue(max > 0, "the ARKit weights open the mouth");
-        double corr = correlation(open, refOpen);
+        List<Integer> labiodental = new ArrayList<>();
+        for (JsonNode ph : defaultTimeline.path("phonemes")) {
+            if (ph.path("phone").asText().matches("f|v")) {
+                for (int k = 0; k < frames.size(); k++) {
+                    double at = (double) k / FPS;
+                    if (at >= ph.path("start").asDouble() && at < ph.path("end").asDouble()) {
+                        labiodental.add(k);
+                    }
+                }
+            }
+        }
+        assertTrue(labiodental.size() >= 2, "f and v in the sample: " + labiodental);
+        int lowerLip = head.featurePoints().get("2.3").vertex();
+        double[] openRest = new double[frames.size() - labiodental.size()];
+        double[] refRest = new double[openRest.length];
+        for (int k = 0, i = 0; k < frames.size(); k++) {
+            if (labiodental.contains(k)) {
+                // Going in: the lower lip's backward travel, at least half the default head's own.
+                double avatar = -delta(m, lips[1], frames.get(k).path("weights"))[2];
+                double own = -delta(head, lowerLip, ref.get(k).path("weights"))[2];
+                assertTrue(
+                        own > 0 && avatar >= 0.5 * own,
+                        String.format(
+                                Locale.ROOT,
+                                "f/v frame %d: the lower lip goes in %.2f mm (the default head's"
+                                        + " %.2f mm)",
+                                k,
+                                1000 * avatar,
+                                1000 * own));
+            } else {
+                openRest[i] = open[k];
+                refRest[i++] = refOpen[k];
+            }
+        }
+        double corr = correlation(openRest, refRest);
         assertTrue(corr > 0.7, "openings follow the default head's: correlation " + corr);
         for (JsonNode ph : defaultTimeline.path("phonemes")) {
             if (ph.path("phone").asText().matches("b|m|p")) {
@@ -411,26 +450,30 @@ class AvatarFixturesTest {
         float[] p = m.base().positionsView();
         double[][] at = new double[2][3];
         for (int i = 0; i < 2; i++) {
+            double[] d = weights == null ? new double[3] : delta(m, lips[i], weights);
             for (int k = 0; k < 3; k++) {
-                at[i][k] = p[3 * lips[i] + k];
-            }
-            if (weights == null) {
-                continue;
-            }
-            for (MorphTarget t : m.targets()) {
-                double w = weights.path(t.name()).asDouble();
-                int idx = Arrays.binarySearch(t.verticesView(), lips[i]);
-                if (w != 0 && idx >= 0) {
-                    for (int k = 0; k < 3; k++) {
-                        at[i][k] += w * t.positionDeltasView()[3 * idx + k];
-                    }
-                }
+                at[i][k] = p[3 * lips[i] + k] + d[k];
             }
         }
         return Math.sqrt(
                 Math.pow(at[0][0] - at[1][0], 2)
                         + Math.pow(at[0][1] - at[1][1], 2)
                         + Math.pow(at[0][2] - at[1][2], 2));
+    }
+
+    /** How far a vertex moves from its neutral place under a frame's weights (x, y, z). */
+    private static double[] delta(MorphMesh m, int vertex, JsonNode weights) {
+        double[] d = new double[3];
+        for (MorphTarget t : m.targets()) {
+            double w = weights.path(t.name()).asDouble();
+            int idx = Arrays.binarySearch(t.verticesView(), vertex);
+            if (w != 0 && idx >= 0) {
+                for (int k = 0; k < 3; k++) {
+                    d[k] += w * t.positionDeltasView()[3 * idx + k];
+                }
+            }
+        }
+        return d;
     }
 
     private static double correlation(double[] a, double[] b) {
