@@ -9,6 +9,7 @@ import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.TextureImage;
 import org.mobiface.core.render.DrawList;
 import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.Framing;
 import org.mobiface.core.render.LightRig;
 import org.mobiface.core.render.TexturePixels;
 
@@ -19,8 +20,9 @@ import org.mobiface.core.render.TexturePixels;
  * coordinates and the core's {@link DrawList} indices, the textures the core's {@link
  * TexturePixels} prepares plus a white one, and per frame: blend, upload, clear, then the parts in
  * draw-list order with their culling, texture and material. The lights, camera and draw list are
- * the core's ({@link LightRig}, {@link FaceCamera}, {@link DrawList}); a subclass supplies the
- * vertex format, the pointers and the shading.
+ * the core's ({@link LightRig}, {@link FaceCamera} framing the face as the desktop's render and say
+ * do by default, {@link DrawList}); a subclass supplies the vertex format, the pointers and the
+ * shading.
  *
  * <p>Not thread-safe: GLSurfaceView's GL thread only. {@link #draw} allocates nothing.
  */
@@ -45,7 +47,7 @@ abstract class FaceFrameRenderer {
     FaceFrameRenderer(String api, MorphMesh model) {
         this.initCheck = api + " renderer init";
         this.model = Objects.requireNonNull(model, "model");
-        this.camera = new FaceCamera(model.base().bounds(), 0);
+        this.camera = FaceCamera.of(model, Framing.FACE, 0);
         this.drawList = new DrawList(model.base());
         this.vertexComponents = model.base().vertexCount() * 3;
         DrawList.Range[] ranges = drawList.ranges();

@@ -24,6 +24,7 @@ import org.junit.jupiter.api.Test;
 import org.mobiface.core.format.BinaryModelFormat;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.Framing;
 
 /**
  * The desktop ES 1.1 renderer's GL calls for the handset level (922 triangles) and one pose: its
@@ -75,7 +76,7 @@ class Es1CallSequenceTest {
                 new Es1Renderer(
                         model,
                         PoseBlends.fixedBlend(model, true),
-                        new FaceCamera(model.base().bounds(), 0));
+                        FaceCamera.of(model, Framing.FACE, 0));
         drawable.addGLEventListener(
                 new GLEventListener() {
                     @Override
