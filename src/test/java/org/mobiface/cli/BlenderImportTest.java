@@ -28,7 +28,15 @@ class BlenderImportTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "paper.glb", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        CliProcess t = CliProcess.run(dir, "timeline", "paper.xml", "-q");
+        // Keyed by the default head's own targets, as the shape keys are.
+        CliProcess t =
+                CliProcess.run(
+                        dir,
+                        "timeline",
+                        "paper.xml",
+                        "--model",
+                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
+                        "-q");
         assertEquals(0, t.exitCode, t.stderr);
         JsonNode frames = JSON.readTree(t.stdout).get("frames");
 
@@ -66,12 +74,12 @@ class BlenderImportTest {
         JsonNode objects = report.get("objects");
         assertEquals(1, objects.size(), objects.toString());
         JsonNode face = objects.get(0);
-        assertEquals(26, face.get("shapeKeys").size(), face.get("shapeKeys").toString());
+        assertEquals(30, face.get("shapeKeys").size(), face.get("shapeKeys").toString());
         assertTrue(face.get("action").asText().startsWith("paper"), face.get("action").asText());
         for (int k : keys) {
             JsonNode values = face.get("values").get(Double.toString(k * 0.8));
             JsonNode expected = frames.get(k).get("weights");
-            assertEquals(26, values.size(), "an fcurve per shape key");
+            assertEquals(30, values.size(), "an fcurve per shape key");
             values.fields()
                     .forEachRemaining(
                             v -> {

@@ -32,7 +32,16 @@ class ExportCommandTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "paper.glb", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        CliProcess t = CliProcess.run(dir, "timeline", "paper.xml", "-q");
+        // Keyed by the default head's own targets, as the glTF's weights are: the animation's
+        // roles joyClosed and sadnessClosed are played by its joy and sadness targets.
+        CliProcess t =
+                CliProcess.run(
+                        dir,
+                        "timeline",
+                        "paper.xml",
+                        "--model",
+                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
+                        "-q");
         assertEquals(0, t.exitCode, t.stderr);
         timeline = JSON.readTree(t.stdout);
         glb = GltfFile.read(dir.resolve("paper.glb"));
@@ -77,7 +86,7 @@ class ExportCommandTest {
         float[] times = glb.floats(sampler.get("input").asInt());
         float[] weights = glb.floats(sampler.get("output").asInt());
         String[] names = glb.targetNames();
-        assertEquals(26, names.length);
+        assertEquals(30, names.length); // neutral, 16 visemes, 6 emotions, 3 blinks, 4 *Closed
         JsonNode frames = timeline.get("frames");
         assertEquals(frames.size(), times.length, "a key per frame at 30 fps");
         assertEquals(times.length * names.length, weights.length);

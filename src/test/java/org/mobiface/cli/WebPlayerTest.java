@@ -45,7 +45,15 @@ class WebPlayerTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "player", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        CliProcess t = CliProcess.run(dir, "timeline", "paper.xml", "-q");
+        // Keyed by the default head's own targets, as the player's morph influences are.
+        CliProcess t =
+                CliProcess.run(
+                        dir,
+                        "timeline",
+                        "paper.xml",
+                        "--model",
+                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
+                        "-q");
         assertEquals(0, t.exitCode, t.stderr);
         timeline = JSON.readTree(t.stdout);
         // The open vowel: the frame where the timeline measures the widest-open mouth on the
@@ -146,7 +154,7 @@ class WebPlayerTest {
                             w.getKey() + " at " + shot.get("asked"));
                     compared++;
                 }
-                assertEquals(26, compared, "every target of " + mesh.get("mesh"));
+                assertEquals(30, compared, "every target of " + mesh.get("mesh"));
             }
         }
         assertEquals(

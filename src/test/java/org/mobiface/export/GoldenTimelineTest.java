@@ -26,8 +26,11 @@ import org.mobiface.core.viseme.VisemeSets;
  * <p>The golden is the pre-refactor output (main at the start of issue 8) with one intended
  * difference: at 0.5 s the mouth's open reads 0.2822, not 0.2823, because the mouth is now blended
  * by the core's blender, which skips weights below 2^-16 as the renderers' blend always did
- * (viseme15 is 3.5e-6 there); the timeline now measures the face that is drawn. Every other byte is
- * unchanged. To renew it after an intended change, write the new timeline over
+ * (viseme15 is 3.5e-6 there); the timeline now measures the face that is drawn. Renewed once since,
+ * for issue 9 (speech owns the mouth): the six lips-together roles ({@code joyClosed}, ...) join
+ * every frame's weights, and only the frames in and around the b, m, f and v phones changed (the
+ * contact held over the whole phone, the emotion's share moved to its variant, viseme8's lower lip
+ * on the incisors). To renew it after an intended change, write the new timeline over
  * src/test/resources/org/mobiface/export/paper-scripted.timeline.json and say why in the commit.
  */
 class GoldenTimelineTest {
