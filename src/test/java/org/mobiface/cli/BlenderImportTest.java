@@ -28,17 +28,7 @@ class BlenderImportTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "paper.glb", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        // Keyed by the default head's own targets, as the shape keys are.
-        CliProcess t =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "paper.xml",
-                        "--model",
-                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
-                        "-q");
-        assertEquals(0, t.exitCode, t.stderr);
-        JsonNode frames = JSON.readTree(t.stdout).get("frames");
+        JsonNode frames = GltfFile.defaultHeadTimeline(dir, "paper.xml").get("frames");
 
         // A closure (b of "been"), an open vowel, and a frame under joy; Blender keys the
         // animation at t x scene fps (24), so timeline frame k (t = k/30) is scene frame 0.8 k.

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -22,7 +21,6 @@ import org.junit.jupiter.api.io.TempDir;
  * stated error, and the Khronos glTF validator finds nothing wrong with the .glb or the .gltf.
  */
 class ExportCommandTest {
-    private static final ObjectMapper JSON = new ObjectMapper();
     @TempDir static Path dir;
     private static JsonNode timeline;
     private static GltfFile glb;
@@ -32,18 +30,7 @@ class ExportCommandTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "paper.glb", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        // Keyed by the default head's own targets, as the glTF's weights are: the animation's
-        // roles joyClosed and sadnessClosed are played by its joy and sadness targets.
-        CliProcess t =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "paper.xml",
-                        "--model",
-                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
-                        "-q");
-        assertEquals(0, t.exitCode, t.stderr);
-        timeline = JSON.readTree(t.stdout);
+        timeline = GltfFile.defaultHeadTimeline(dir, "paper.xml");
         glb = GltfFile.read(dir.resolve("paper.glb"));
     }
 

@@ -22,6 +22,28 @@ final class GltfFile {
         this.bin = bin;
     }
 
+    /**
+     * The timeline an export of the default head equals: {@code timeline SCRIPT --model} on the
+     * default head's master, so frames are keyed by its own targets as the glTF's weights are
+     * (plain {@code timeline} keys them by the animation's roles, and the default head plays the
+     * roles joyClosed and sadnessClosed with its joy and sadness targets).
+     */
+    static JsonNode defaultHeadTimeline(Path dir, String script)
+            throws IOException, InterruptedException {
+        CliProcess t =
+                CliProcess.run(
+                        dir,
+                        "timeline",
+                        script,
+                        "--model",
+                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
+                        "-q");
+        if (t.exitCode != 0) {
+            throw new AssertionError("timeline failed: " + t.stderr);
+        }
+        return new ObjectMapper().readTree(t.stdout);
+    }
+
     static GltfFile read(Path file) throws IOException {
         byte[] all = Files.readAllBytes(file);
         ObjectMapper m = new ObjectMapper();

@@ -45,17 +45,7 @@ class WebPlayerTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "player", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        // Keyed by the default head's own targets, as the player's morph influences are.
-        CliProcess t =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "paper.xml",
-                        "--model",
-                        Path.of("assets/default-head.mfm").toAbsolutePath().toString(),
-                        "-q");
-        assertEquals(0, t.exitCode, t.stderr);
-        timeline = JSON.readTree(t.stdout);
+        timeline = GltfFile.defaultHeadTimeline(dir, "paper.xml"); // as the influences are keyed
         // The open vowel: the frame where the timeline measures the widest-open mouth on the
         // default head; b/m/p: the first frame with the lips fully closed (viseme 3 at 1). Both
         // with a neutral face and open eyes, so that only the mouth differs between them.
