@@ -17,12 +17,21 @@ import org.mobiface.core.viseme.VisemeSet;
  * The paper's interactive loop: "as the movements finish, the next text input is processed in the
  * same way". Each line of input (markup or plain text) is parsed, spoken and queued on the talking
  * head while the one before still plays; a bad line is reported in one line and the loop goes on;
- * at the end of input the head is told so ({@link TalkingHeadMidlet#endOfInput()}).
+ * at the end of input the head is told so ({@link TalkingHeadMidlet#endOfInput()}). The next line
+ * is read only once at most {@link #LOOKAHEAD} performances wait behind the one playing, so input
+ * that arrives faster than it is spoken (a pipe, a paste) waits unread in its source and the loop's
+ * memory stays flat however long the session.
  *
  * <p>{@link #run()} blocks on the input: a host runs it on its own thread (the desktop reads stdin,
  * an Android app a text field's lines). {@link #badLines()} is thread-safe.
  */
 public final class SpokenLines implements Runnable {
+    /**
+     * Performances spoken ahead of the one playing: one, so the next line is ready when the
+     * movements finish and there is no gap between lines.
+     */
+    public static final int LOOKAHEAD = 1;
+
     private final InputStream in;
     private final int lineLimit;
     private final Synthesizer synth;
@@ -67,7 +76,7 @@ public final class SpokenLines implements Runnable {
     public void run() {
         LineReader lines = new LineReader(in, lineLimit);
         try {
-            for (byte[] line = lines.next(); line != null; line = lines.next()) {
+            for (byte[] line = nextLine(lines); line != null; line = nextLine(lines)) {
                 String source = "stdin line " + lines.number();
                 try {
                     if (lines.tooLong()) {
@@ -84,11 +93,19 @@ public final class SpokenLines implements Runnable {
                     badLine.accept(e.getMessage());
                 }
             }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt(); // the host stops the loop: end of input
         } catch (IOException | RuntimeException e) {
             failed.accept(e);
         } finally {
             head.endOfInput();
         }
+    }
+
+    /** The next line once the head has room for it (see {@link #LOOKAHEAD}). */
+    private byte[] nextLine(LineReader lines) throws IOException, InterruptedException {
+        head.awaitQueueBelow(LOOKAHEAD);
+        return lines.next();
     }
 
     /** Lines of at most a limit of bytes; the rest of a longer line is skipped. Not thread-safe. */

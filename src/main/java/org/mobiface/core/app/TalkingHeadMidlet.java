@@ -151,6 +151,28 @@ public final class TalkingHeadMidlet implements Midlet, RenderLoop.Scene {
         }
     }
 
+    /**
+     * Waits until fewer than {@code n} performances are queued behind the one playing (or the head
+     * is destroyed). An input loop calls it before it reads the next line, so that text typed or
+     * piped faster than it is spoken waits in its source instead of piling up here as audio: the
+     * paper's "as the movements finish, the next text input is processed".
+     *
+     * @param n at least 1
+     */
+    public synchronized void awaitQueueBelow(int n) throws InterruptedException {
+        if (n < 1) {
+            throw new IllegalArgumentException("n must be at least 1");
+        }
+        while (!destroyed && queue.size() >= n) {
+            wait();
+        }
+    }
+
+    /** Performances queued and not yet started. */
+    public synchronized int queued() {
+        return queue.size();
+    }
+
     /** No more performances will be queued: {@link #isDone()} may become true. */
     public synchronized void endOfInput() {
         inputClosed = true;
@@ -221,6 +243,7 @@ public final class TalkingHeadMidlet implements Midlet, RenderLoop.Scene {
     public synchronized void destroyApp(boolean unconditional) {
         destroyed = true;
         queue.clear();
+        notifyAll(); // an input loop waiting for room stops waiting
         close(current);
         current = idle;
     }
@@ -245,6 +268,7 @@ public final class TalkingHeadMidlet implements Midlet, RenderLoop.Scene {
             lastSpoken = current;
             spoken++;
             begin(current);
+            notifyAll(); // room for the next line (awaitQueueBelow)
         }
     }
 

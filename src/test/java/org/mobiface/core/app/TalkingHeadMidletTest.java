@@ -7,6 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.anim.AnimationOptions;
@@ -176,6 +178,52 @@ class TalkingHeadMidletTest {
         }
         assertTrue(head.isDone());
         host.destroy();
+    }
+
+    @Test
+    void anInputLoopWaitsForRoomUntilTheQueuedPerformanceStarts() throws Exception {
+        head.enqueue(speech());
+        head.enqueue(speech());
+        CountDownLatch room = new CountDownLatch(1);
+        Thread reader =
+                new Thread(
+                        () -> {
+                            try {
+                                head.awaitQueueBelow(2);
+                                room.countDown();
+                            } catch (InterruptedException e) {
+                                Thread.currentThread().interrupt();
+                            }
+                        });
+        reader.start();
+        assertFalse(
+                room.await(200, TimeUnit.MILLISECONDS),
+                "two performances wait: no room for a third");
+        host.start();
+        frameTime(); // the first take starts: one left in the queue
+        assertTrue(room.await(5, TimeUnit.SECONDS), "room once one started");
+        assertEquals(1, head.queued());
+        reader.join();
+        host.destroy();
+    }
+
+    @Test
+    void destroyingTheHeadReleasesAWaitingInputLoop() throws Exception {
+        head.enqueue(speech());
+        Thread reader =
+                new Thread(
+                        () -> {
+                            try {
+                                head.awaitQueueBelow(1);
+                            } catch (InterruptedException e) {
+                                Thread.currentThread().interrupt();
+                            }
+                        });
+        reader.start();
+        host.start();
+        host.destroy();
+        reader.join(5000);
+        assertFalse(reader.isAlive(), "the waiting loop was let go");
     }
 
     @Test
