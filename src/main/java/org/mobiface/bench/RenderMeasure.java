@@ -7,6 +7,8 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.Framing;
 import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.BareMeshDraw;
@@ -17,7 +19,8 @@ import org.mobiface.emulator.gl.OffscreenRenderer;
  * {@code mobiface bench render}'s procedure for one device profile and GL path: the animation
  * cycled at 30 fps, bound to the model and rendered offscreen at the profile's screen size and
  * blend arithmetic, against a bare JOGL draw of the neutral mesh's VBO ({@link BareMeshDraw}) as
- * the baseline, both open at once. First untimed warm-up frames of each; then the timed pass, which
+ * the baseline, through the loop's camera (the face framing) so both put the mesh on the same
+ * pixels, both open at once. First untimed warm-up frames of each; then the timed pass, which
  * alternates blocks of {@value #BLOCK} loop frames with blocks of as many bare frames and sums each
  * side's blocks (the loop's and the bare draw's time per frame), so that a change in the machine's
  * load during the pass (other processes share the cores) falls on both sides of the ratio alike;
@@ -94,8 +97,10 @@ public final class RenderMeasure {
         long loopCpu = 0;
         long bareCpu = 0;
         String gl;
-        try (OffscreenRenderer r = OffscreenRenderer.open(model, api, w, h, 0.0, fixed);
-                BareMeshDraw bare = BareMeshDraw.open(model.base(), api, w, h)) {
+        FaceCamera camera = FaceCamera.of(model, Framing.FACE, 0.0);
+        try (OffscreenRenderer r =
+                        OffscreenRenderer.open(model, api, w, h, 0.0, fixed, Framing.FACE);
+                BareMeshDraw bare = BareMeshDraw.open(model.base(), camera, api, w, h)) {
             gl = r.glInfo().toString();
             int next = frames(rig, modelWeights, r, image, animFrames, 0, warmup, null);
             for (int i = 0; i < warmup; i++) {

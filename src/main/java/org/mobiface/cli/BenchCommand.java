@@ -39,6 +39,7 @@ import picocli.CommandLine.Option;
             BenchCommand.Blend.class,
             BenchCommand.Render.class,
             BenchLodCommand.class,
+            BenchContactsCommand.class,
             BenchExportCommand.class,
             BenchLanguagesCommand.class
         })

@@ -187,13 +187,14 @@ final class SayCommand implements Callable<Integer> {
                                     profile,
                                     api,
                                     "mobiface say - " + profile.displayName(),
-                                    exitWhenDone || interactive),
+                                    exitWhenDone || interactive,
+                                    deviceOptions.framing()),
                             levels.meshes(),
                             levels.chosen(),
                             head,
                             this::printGlInfo,
                             this::warn);
-            session.bindWith(mapping, m -> FaceModels.framing(modelOptions.model, m));
+            session.bindWith(mapping);
             // Progress for whoever watches the window come up (a script taking a screenshot).
             session.whenFirstFrameShown(
                     () -> {

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -22,7 +21,6 @@ import org.junit.jupiter.api.io.TempDir;
  * stated error, and the Khronos glTF validator finds nothing wrong with the .glb or the .gltf.
  */
 class ExportCommandTest {
-    private static final ObjectMapper JSON = new ObjectMapper();
     @TempDir static Path dir;
     private static JsonNode timeline;
     private static GltfFile glb;
@@ -32,9 +30,7 @@ class ExportCommandTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "paper.glb", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        CliProcess t = CliProcess.run(dir, "timeline", "paper.xml", "-q");
-        assertEquals(0, t.exitCode, t.stderr);
-        timeline = JSON.readTree(t.stdout);
+        timeline = GltfFile.defaultHeadTimeline(dir, "paper.xml");
         glb = GltfFile.read(dir.resolve("paper.glb"));
     }
 
@@ -77,7 +73,7 @@ class ExportCommandTest {
         float[] times = glb.floats(sampler.get("input").asInt());
         float[] weights = glb.floats(sampler.get("output").asInt());
         String[] names = glb.targetNames();
-        assertEquals(26, names.length);
+        assertEquals(30, names.length); // neutral, 16 visemes, 6 emotions, 3 blinks, 4 *Closed
         JsonNode frames = timeline.get("frames");
         assertEquals(frames.size(), times.length, "a key per frame at 30 fps");
         assertEquals(times.length * names.length, weights.length);

@@ -21,11 +21,12 @@ import org.mobiface.core.speech.PhoneAlphabet;
 enum PhoneClass {
     // Silence holds the mouth at rest but yields to neighbours in short pauses.
     SILENCE(0.6, 30, 30, 0, 0),
-    // Lips must close: the strongest, fastest dominance, and closure is guaranteed over the middle
-    // 60 %.
-    BILABIAL(1.0, 30, 40, 0.6, 0.06),
-    // Lower lip to upper teeth: guaranteed over the middle half.
-    LABIODENTAL(1.0, 30, 40, 0.5, 0.06),
+    // Lips must close: the strongest, fastest dominance, and closure is guaranteed over the whole
+    // phone (the lips are shut for all of a stop's closure and a nasal's murmur), ramping in and
+    // out over at most 60 ms outside it.
+    BILABIAL(1.0, 30, 40, 1.0, 0.06),
+    // Lower lip to upper teeth for the whole frication: guaranteed over the whole phone.
+    LABIODENTAL(1.0, 30, 40, 1.0, 0.06),
     // Lip rounding is prepared early, across the consonants before it: slow anticipatory rate.
     ROUNDED(1.0, 12, 25, 0, 0),
     // Rhotics round the lips a little and are anticipated a little.

@@ -78,14 +78,27 @@ public final class BareMeshDraw implements AutoCloseable {
      * @throws GlUnavailableException without a display or a usable profile
      */
     public static BareMeshDraw open(Mesh mesh, GlApi api, int width, int height) {
+        return open(mesh, new FaceCamera(mesh.bounds(), 0), api, width, height);
+    }
+
+    /**
+     * As above, through the given camera: the render benchmark passes the loop's own, so that both
+     * sides of its ratio put the mesh on the same pixels.
+     *
+     * @throws GlUnavailableException without a display or a usable profile
+     */
+    public static BareMeshDraw open(
+            Mesh mesh, FaceCamera camera, GlApi api, int width, int height) {
         Objects.requireNonNull(mesh, "mesh");
+        Objects.requireNonNull(camera, "camera");
         OffscreenRenderer.checkSize(width, height);
         GLProfile profile = OffscreenRenderer.profileFor(api, new boolean[1]);
         GLOffscreenAutoDrawable d =
                 OffscreenRenderer.offscreenDrawable(profile, api, width, height);
         BareMeshDraw b = new BareMeshDraw(d, width, height);
         d.setAutoSwapBufferMode(false);
-        d.addGLEventListener(b.new Listener(mesh, profile.getName().equals(GLProfile.GLES1)));
+        d.addGLEventListener(
+                b.new Listener(mesh, camera, profile.getName().equals(GLProfile.GLES1)));
         try {
             b.drawFrame(); // runs init, then one frame
         } catch (RuntimeException e) {
@@ -131,10 +144,10 @@ public final class BareMeshDraw implements AutoCloseable {
         private int uMvp;
         private int uNormalMatrix;
 
-        Listener(Mesh mesh, boolean fixedFunction) {
+        Listener(Mesh mesh, FaceCamera camera, boolean fixedFunction) {
             this.mesh = mesh;
             this.fixedFunction = fixedFunction;
-            this.camera = new FaceCamera(mesh.bounds(), 0);
+            this.camera = camera;
         }
 
         @Override

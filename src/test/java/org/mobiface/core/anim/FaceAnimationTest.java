@@ -21,14 +21,23 @@ class FaceAnimationTest {
     private static final int V = 16;
 
     @Test
-    void targetsAreVisemesThenEmotionsThenBlink() {
+    void targetsAreVisemesThenEmotionsThenBlinkThenTheLipsTogetherVariants() {
         FaceAnimation a =
                 TestUtterances.animate(TestUtterances.of("pau", 100), AnimationOptions.defaults());
-        assertEquals(V + 7, a.targetCount());
+        assertEquals(V + 13, a.targetCount());
         assertEquals("viseme1", a.targetNames().get(0));
         assertEquals(
                 List.of("anger", "disgust", "joy", "fear", "surprise", "sadness", "blink"),
                 a.targetNames().subList(V, V + 7));
+        assertEquals(
+                List.of(
+                        "angerClosed",
+                        "disgustClosed",
+                        "joyClosed",
+                        "fearClosed",
+                        "surpriseClosed",
+                        "sadnessClosed"),
+                a.targetNames().subList(V + 7, V + 13));
         assertEquals(V + 2, a.targetIndex("joy"));
         assertEquals(-1, a.targetIndex("neutral"));
     }
@@ -210,5 +219,36 @@ class FaceAnimationTest {
         float[] w = new float[a.targetCount()];
         a.evaluate(0.05, w);
         assertEquals(0.5f, w[2], 1e-6f);
+    }
+
+    /**
+     * The emulator's preview keys (issue 9): under paper the overlay is followed by the paper's
+     * rule again, so the sum of all weights stays at most 1 with a full preview during speech;
+     * under layered the previewed emotion reads at the preview's level. The lips-together split
+     * after it keeps both.
+     */
+    @Test
+    void anEmotionPreviewUnderPaperKeepsTheSumOfAllWeightsAtMostOne() {
+        for (long seed = 0; seed < 10; seed++) {
+            Utterance u = TestUtterances.random(seed);
+            FaceAnimation paper =
+                    TestUtterances.animate(
+                            u, AnimationOptions.builder().blend(BlendMode.PAPER).build());
+            FaceAnimation layered = TestUtterances.animate(u, AnimationOptions.defaults());
+            int surprise = paper.targetIndex("surprise");
+            int closed = paper.targetIndex("surpriseClosed");
+            float[] w = new float[paper.targetCount()];
+            for (double t = 0; t < paper.durationSeconds(); t += 0.013) {
+                paper.evaluate(t, w, surprise, 1f);
+                double sum = 0;
+                for (float x : w) {
+                    assertTrue(x >= 0 && x <= 1, "weight " + x);
+                    sum += x;
+                }
+                assertTrue(sum <= 1 + 1e-5, "paper sum with the preview at " + t + ": " + sum);
+                layered.evaluate(t, w, surprise, 1f);
+                assertEquals(1f, w[surprise] + w[closed], 1e-5f, "layered preview at " + t);
+            }
+        }
     }
 }
