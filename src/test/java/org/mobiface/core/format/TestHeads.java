@@ -16,6 +16,7 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
+import org.mobiface.core.mesh.UvSphere;
 
 /**
  * A procedural test head for the format tests: a UV sphere in two parts (a textured "skin" upper
@@ -25,45 +26,21 @@ import org.mobiface.core.mesh.TextureImage;
 public final class TestHeads {
     private TestHeads() {}
 
-    /** A sphere of radius 0.1 with {@code rings} x {@code segments} quads. */
+    /**
+     * A sphere of radius 0.1 centred 1.6 m up, with {@code rings} x {@code segments} quads: the
+     * plain grid with degenerate pole triangles (see {@link UvSphere.Poles#DEGENERATE}), as a naive
+     * exporter writes it. The upper half of the rings is the "skin" part, the lower the "mouth".
+     */
     public static MorphMesh sphere(int rings, int segments) {
-        int n = (rings + 1) * (segments + 1);
-        float[] p = new float[3 * n];
-        float[] nn = new float[3 * n];
-        float[] uv = new float[2 * n];
-        for (int r = 0; r <= rings; r++) {
-            double theta = Math.PI * r / rings;
-            for (int s = 0; s <= segments; s++) {
-                double phi = 2 * Math.PI * s / segments;
-                int v = r * (segments + 1) + s;
-                float x = (float) (Math.sin(theta) * Math.cos(phi));
-                float y = (float) Math.cos(theta);
-                float z = (float) (Math.sin(theta) * Math.sin(phi));
-                nn[3 * v] = x;
-                nn[3 * v + 1] = y;
-                nn[3 * v + 2] = z;
-                p[3 * v] = 0.1f * x;
-                p[3 * v + 1] = 0.1f * y + 1.6f;
-                p[3 * v + 2] = 0.1f * z;
-                uv[2 * v] = (float) s / segments;
-                uv[2 * v + 1] = 1f - (float) r / rings;
-            }
-        }
-        List<Integer> upper = new ArrayList<>();
-        List<Integer> lower = new ArrayList<>();
-        for (int r = 0; r < rings; r++) {
-            for (int s = 0; s < segments; s++) {
-                int a = r * (segments + 1) + s;
-                int b = a + segments + 1;
-                List<Integer> into = r < rings / 2 ? upper : lower;
-                into.add(a);
-                into.add(a + 1);
-                into.add(b);
-                into.add(a + 1);
-                into.add(b + 1);
-                into.add(b);
-            }
-        }
+        UvSphere.Grid g =
+                UvSphere.of(rings, segments)
+                        .radius(0.1f)
+                        .centre(0, 1.6f, 0)
+                        .poles(UvSphere.Poles.DEGENERATE)
+                        .build();
+        int n = g.vertexCount();
+        float[] p = g.positions;
+        float[] nn = g.normals;
         int[] texture = new int[8 * 4];
         for (int i = 0; i < texture.length; i++) {
             texture[i] = 0xFF000000 | (i * 0x070503);
@@ -72,10 +49,10 @@ public final class TestHeads {
                 new Mesh(
                         p,
                         nn,
-                        uv,
+                        g.texCoords,
                         List.of(
-                                new MeshPart("skin", "skinMat", ints(upper)),
-                                new MeshPart("mouth", "mouthMat", ints(lower))),
+                                new MeshPart("skin", "skinMat", g.triangles(0, rings / 2)),
+                                new MeshPart("mouth", "mouthMat", g.triangles(rings / 2, rings))),
                         List.of(
                                 new Material(
                                         "skinMat",

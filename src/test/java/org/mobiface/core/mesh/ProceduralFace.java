@@ -445,66 +445,24 @@ final class ProceduralFace {
     }
 
     /**
-     * A closed UV sphere of radius 1 with a UV seam along one meridian, single pole vertices and
-     * one target that pushes a cap outward strongly.
+     * A closed unit {@link UvSphere} (poles on +Z and -Z, one vertex each) with a UV seam along one
+     * meridian, and one target that pushes a cap outward strongly.
      */
     static MorphMesh sphere(int segments, int rings) {
-        List<float[]> verts = new ArrayList<>();
-        int[][] grid = new int[rings + 1][segments + 1];
-        for (int r = 0; r <= rings; r++) {
-            double theta = Math.PI * r / rings;
-            for (int s = 0; s <= segments; s++) {
-                if ((r == 0 || r == rings) && s > 0) {
-                    grid[r][s] = grid[r][0];
-                    continue;
-                }
-                double phi = 2 * Math.PI * (s % segments) / segments;
-                float[] v = {
-                    (float) (Math.sin(theta) * Math.cos(phi)),
-                    (float) (Math.sin(theta) * Math.sin(phi)),
-                    (float) Math.cos(theta),
-                    (float) s / segments,
-                    (float) r / rings
-                };
-                grid[r][s] = verts.size();
-                verts.add(v);
-            }
-        }
-        List<Integer> idx = new ArrayList<>();
-        for (int r = 0; r < rings; r++) {
-            for (int s = 0; s < segments; s++) {
-                int a = grid[r][s], b = grid[r + 1][s], c = grid[r + 1][s + 1], d = grid[r][s + 1];
-                if (r != 0) {
-                    idx.add(a);
-                    idx.add(b);
-                    idx.add(d);
-                }
-                if (r != rings - 1) {
-                    idx.add(b);
-                    idx.add(c);
-                    idx.add(d);
-                }
-            }
-        }
-        int n = verts.size();
-        float[] pos = new float[n * 3], nor = new float[n * 3], uv = new float[n * 2];
-        for (int i = 0; i < n; i++) {
-            float[] v = verts.get(i);
-            System.arraycopy(v, 0, pos, 3 * i, 3);
-            System.arraycopy(v, 0, nor, 3 * i, 3);
-            uv[2 * i] = v[3];
-            uv[2 * i + 1] = v[4];
-        }
-        int[] tris = new int[idx.size()];
-        for (int i = 0; i < tris.length; i++) {
-            tris[i] = idx.get(i);
-        }
+        UvSphere.Grid g =
+                UvSphere.of(rings, segments)
+                        .firstPole(UvSphere.Axis.PLUS_Z)
+                        .poles(UvSphere.Poles.SHARED)
+                        .build();
+        int n = g.vertexCount();
+        float[] pos = g.positions;
+        int[] tris = g.triangles;
         Material mat = new Material("m", new float[] {1, 1, 1, 1}, new float[] {0, 0, 0}, 8, null);
         List<MeshPart> parts = new ArrayList<>();
         parts.add(new MeshPart("ball", "m", tris));
         List<Material> mats = new ArrayList<>();
         mats.add(mat);
-        Mesh base = new Mesh(pos, nor, uv, parts, mats, new ArrayList<>());
+        Mesh base = new Mesh(pos, g.normals, g.texCoords, parts, mats, new ArrayList<>());
         int[] tv = new int[n];
         float[] pd = new float[n * 3];
         int m = 0;

@@ -6,9 +6,10 @@ import java.util.List;
 import java.util.Random;
 
 /**
- * Procedural morph meshes for tests: a UV sphere (with a duplicated seam column, as textured heads
- * have) and random sparse targets, each moving a spherical cap around a random vertex with a smooth
- * falloff and tilting the normals there. Seeded, so every test sees the same meshes.
+ * Procedural morph meshes for tests: a {@link UvSphere} (the plain grid, with a duplicated seam
+ * column as textured heads have) and random sparse targets, each moving a spherical cap around a
+ * random vertex with a smooth falloff and tilting the normals there. Seeded, so every test sees the
+ * same meshes.
  */
 public final class TestMorphMeshes {
     private TestMorphMeshes() {}
@@ -22,43 +23,18 @@ public final class TestMorphMeshes {
     public static MorphMesh sphere(
             long seed, float radius, int stacks, int slices, int targetCount, double capRadius) {
         Random rnd = new Random(seed);
-        int cols = slices + 1;
-        int n = (stacks + 1) * cols;
-        float[] pos = new float[n * 3];
-        float[] nrm = new float[n * 3];
-        float[] uv = new float[n * 2];
-        for (int i = 0; i <= stacks; i++) {
-            double theta = Math.PI * i / stacks;
-            for (int j = 0; j <= slices; j++) {
-                double phi = 2 * Math.PI * j / slices;
-                int v = i * cols + j;
-                double x = Math.sin(theta) * Math.cos(phi);
-                double y = Math.cos(theta);
-                double z = Math.sin(theta) * Math.sin(phi);
-                nrm[3 * v] = (float) x;
-                nrm[3 * v + 1] = (float) y;
-                nrm[3 * v + 2] = (float) z;
-                pos[3 * v] = (float) (radius * x);
-                pos[3 * v + 1] = (float) (radius * y);
-                pos[3 * v + 2] = (float) (radius * z);
-                uv[2 * v] = (float) j / slices;
-                uv[2 * v + 1] = 1f - (float) i / stacks;
-            }
-        }
-        int[] idx = new int[stacks * slices * 6];
-        int k = 0;
-        for (int i = 0; i < stacks; i++) {
-            for (int j = 0; j < slices; j++) {
-                int a = i * cols + j;
-                int b = a + cols;
-                idx[k++] = a;
-                idx[k++] = b;
-                idx[k++] = a + 1;
-                idx[k++] = a + 1;
-                idx[k++] = b;
-                idx[k++] = b + 1;
-            }
-        }
+        // Wound inward, as this fixture always was: nothing that uses it looks at facing, and
+        // keeping it keeps every test's expectation as it was.
+        UvSphere.Grid g =
+                UvSphere.of(stacks, slices)
+                        .radius(radius)
+                        .poles(UvSphere.Poles.DEGENERATE)
+                        .facing(UvSphere.Facing.INWARD)
+                        .build();
+        int n = g.vertexCount();
+        float[] pos = g.positions;
+        float[] nrm = g.normals;
+        int[] idx = g.triangles;
         int half = idx.length / 6 * 3; // split into two parts on a triangle boundary
         List<MeshPart> parts = new ArrayList<>();
         parts.add(new MeshPart("skin", "skinMat", Arrays.copyOfRange(idx, 0, half)));
@@ -81,7 +57,7 @@ public final class TestMorphMeshes {
         List<TextureImage> textures = new ArrayList<>();
         textures.add(checker("skinTex", 16, 8));
         textures.add(noise("noiseTex", 5, 3, rnd));
-        Mesh base = new Mesh(pos, nrm, uv, parts, materials, textures);
+        Mesh base = new Mesh(pos, nrm, g.texCoords, parts, materials, textures);
 
         List<MorphTarget> targets = new ArrayList<>();
         for (int t = 0; t < targetCount; t++) {

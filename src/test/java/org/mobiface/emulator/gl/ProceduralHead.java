@@ -9,6 +9,7 @@ import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.TextureImage;
+import org.mobiface.core.mesh.UvSphere;
 
 /**
  * A stand-in head for renderer tests, built in code: a textured ellipsoid "skin" (+Y up, facing +Z,
@@ -27,33 +28,41 @@ public final class ProceduralHead {
     private ProceduralHead() {}
 
     public static MorphMesh build() {
-        List<float[]> pos = new ArrayList<>();
-        List<float[]> nrm = new ArrayList<>();
-        List<float[]> uv = new ArrayList<>();
-        int[] skin = ellipsoid(pos, nrm, uv, 0, 0, 0, RX, RY, RZ, 32, 48);
-        int[] left = ellipsoid(pos, nrm, uv, 0.03f, 0.025f, 0.076f, 0.013f, 0.013f, 0.013f, 10, 16);
-        int[] right =
-                ellipsoid(pos, nrm, uv, -0.03f, 0.025f, 0.076f, 0.013f, 0.013f, 0.013f, 10, 16);
-        int[] eyes = new int[left.length + right.length];
-        System.arraycopy(left, 0, eyes, 0, left.length);
-        System.arraycopy(right, 0, eyes, left.length, right.length);
-        int n = pos.size();
+        UvSphere.Grid skin = ellipsoid(0, 0, 0, RX, RY, RZ, 32, 48);
+        UvSphere.Grid left = ellipsoid(0.03f, 0.025f, 0.076f, 0.013f, 0.013f, 0.013f, 10, 16);
+        UvSphere.Grid right = ellipsoid(-0.03f, 0.025f, 0.076f, 0.013f, 0.013f, 0.013f, 10, 16);
+        UvSphere.Grid[] balls = {skin, left, right};
+        int n = 0;
+        for (UvSphere.Grid b : balls) {
+            n += b.vertexCount();
+        }
         float[] p = new float[n * 3];
         float[] nn = new float[n * 3];
         float[] t = new float[n * 2];
-        for (int i = 0; i < n; i++) {
-            System.arraycopy(pos.get(i), 0, p, i * 3, 3);
-            System.arraycopy(nrm.get(i), 0, nn, i * 3, 3);
-            System.arraycopy(uv.get(i), 0, t, i * 2, 2);
+        int[][] tris = new int[balls.length][];
+        int first = 0;
+        for (int k = 0; k < balls.length; k++) {
+            UvSphere.Grid b = balls[k];
+            System.arraycopy(b.positions, 0, p, first * 3, b.positions.length);
+            System.arraycopy(b.normals, 0, nn, first * 3, b.normals.length);
+            System.arraycopy(b.texCoords, 0, t, first * 2, b.texCoords.length);
+            tris[k] = b.triangles.clone();
+            for (int i = 0; i < tris[k].length; i++) {
+                tris[k][i] += first;
+            }
+            first += b.vertexCount();
         }
-        int skinVertices = 33 * 49;
+        int[] eyes = new int[tris[1].length + tris[2].length];
+        System.arraycopy(tris[1], 0, eyes, 0, tris[1].length);
+        System.arraycopy(tris[2], 0, eyes, tris[1].length, tris[2].length);
+        int skinVertices = skin.vertexCount();
         Mesh mesh =
                 new Mesh(
                         p,
                         nn,
                         t,
                         List.of(
-                                new MeshPart("skin", "skin", skin),
+                                new MeshPart("skin", "skin", tris[0]),
                                 new MeshPart("eyes", "eye", eyes)),
                         List.of(
                                 new Material(
@@ -146,70 +155,16 @@ public final class ProceduralHead {
     }
 
     /**
-     * A UV ellipsoid: (lat+1)×(lon+1) vertices, the seam column duplicated with identical
-     * positions, triangles counter-clockwise seen from outside. Returns the part's indices.
+     * A UV ellipsoid from the -Y pole up, pinched poles, counter-clockwise seen from outside, so
+     * each ball is closed once the seam and pole vertices are welded by position.
      */
-    static int[] ellipsoid(
-            List<float[]> pos,
-            List<float[]> nrm,
-            List<float[]> uv,
-            float cx,
-            float cy,
-            float cz,
-            float rx,
-            float ry,
-            float rz,
-            int lat,
-            int lon) {
-        int first = pos.size();
-        for (int i = 0; i <= lat; i++) {
-            double theta = Math.PI * i / lat; // 0 at the bottom pole
-            double sy = -Math.cos(theta);
-            double sr = Math.sin(theta);
-            for (int j = 0; j <= lon; j++) {
-                double phi = 2 * Math.PI * (j % lon) / lon;
-                double sx = sr * Math.cos(phi);
-                double sz = sr * Math.sin(phi);
-                if (i == 0 || i == lat) {
-                    sx = 0;
-                    sz = 0;
-                }
-                pos.add(
-                        new float[] {
-                            cx + (float) (rx * sx), cy + (float) (ry * sy), cz + (float) (rz * sz)
-                        });
-                double nx = sx / rx;
-                double ny = sy / ry;
-                double nz = sz / rz;
-                double l = Math.sqrt(nx * nx + ny * ny + nz * nz);
-                nrm.add(new float[] {(float) (nx / l), (float) (ny / l), (float) (nz / l)});
-                uv.add(new float[] {(float) j / lon, (float) i / lat});
-            }
-        }
-        List<Integer> idx = new ArrayList<>();
-        for (int i = 0; i < lat; i++) {
-            for (int j = 0; j < lon; j++) {
-                int a = first + i * (lon + 1) + j;
-                int b = a + 1;
-                int c = a + lon + 1;
-                int d = c + 1;
-                // Outward, counter-clockwise: phi grows from +X towards +Z, seen from outside.
-                if (i != 0) {
-                    idx.add(a);
-                    idx.add(c);
-                    idx.add(b);
-                }
-                if (i != lat - 1) {
-                    idx.add(b);
-                    idx.add(c);
-                    idx.add(d);
-                }
-            }
-        }
-        int[] out = new int[idx.size()];
-        for (int k = 0; k < out.length; k++) {
-            out[k] = idx.get(k);
-        }
-        return out;
+    private static UvSphere.Grid ellipsoid(
+            float cx, float cy, float cz, float rx, float ry, float rz, int lat, int lon) {
+        return UvSphere.of(lat, lon)
+                .centre(cx, cy, cz)
+                .radii(rx, ry, rz)
+                .firstPole(UvSphere.Axis.MINUS_Y)
+                .poles(UvSphere.Poles.PINCHED)
+                .build();
     }
 }
