@@ -140,16 +140,18 @@ class UvSphereTest {
         return out;
     }
 
-    /** (b − a) × (c − a) · (centroid − centre): positive when counter-clockwise from outside. */
+    /**
+     * det(a, b, c) about the centre, which is ((b − a) × (c − a)) · a: positive when the triangle
+     * is counter-clockwise seen from outside.
+     */
     private static double facing(float[] p, int a, int b, int c) {
-        double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
-        double uz = p[3 * b + 2] - p[3 * a + 2];
-        double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
-        double vz = p[3 * c + 2] - p[3 * a + 2];
-        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-        double mx = (p[3 * a] + p[3 * b] + p[3 * c]) / 3 - 0.5;
-        double my = (p[3 * a + 1] + p[3 * b + 1] + p[3 * c + 1]) / 3 + 1;
-        double mz = (p[3 * a + 2] + p[3 * b + 2] + p[3 * c + 2]) / 3 - 2;
-        return nx * mx + ny * my + nz * mz;
+        double[] u = relative(p, a), v = relative(p, b), w = relative(p, c);
+        return u[0] * (v[1] * w[2] - v[2] * w[1])
+                + u[1] * (v[2] * w[0] - v[0] * w[2])
+                + u[2] * (v[0] * w[1] - v[1] * w[0]);
+    }
+
+    private static double[] relative(float[] p, int v) {
+        return new double[] {p[3 * v] - 0.5, p[3 * v + 1] + 1.0, p[3 * v + 2] - 2.0};
     }
 }
