@@ -13,12 +13,13 @@ package org.mobiface.core.mesh;
  * cos(theta) along the pole axis and sin(theta)·(cos(phi), sin(phi)) across it (see {@link Axis}
  * for which axes). A vertex is at {@code centre + radii · direction}, its normal is the ellipsoid's
  * (the direction divided by the radii, normalised), u = s/segments and v runs from 0 at the
- * negative end of the pole axis to 1 at the positive end. Vertices are numbered ring by ring.
+ * negative end of the pole axis to 1 at the positive end. Vertices are numbered ring by ring (see
+ * {@link Grid#vertex}).
  *
  * <p>Each grid quad with corners a = (r, s), b = (r, s+1), c = (r+1, s), d = (r+1, s+1) gives
  * triangles (a, c, b) and (b, c, d), or both with the last two corners swapped, whichever {@link
- * Facing} asks for; triangles are listed ring by ring. Arithmetic is in double, rounded to float
- * once per coordinate (the centre is added in float, as a model file would store it).
+ * Facing} asks for; triangles are listed ring by ring. radii · direction is computed in double and
+ * rounded to float, then the float centre is added in float; normals are rounded once.
  *
  * <p>Not thread-safe while configured; {@link #build} returns fresh arrays each time.
  */
