@@ -11,6 +11,7 @@ import javax.sound.sampled.SourceDataLine;
 import org.mobiface.core.app.AnimationClock;
 import org.mobiface.core.app.AudioClock;
 import org.mobiface.core.app.AudioLine;
+import org.mobiface.core.app.HeardPosition;
 import org.mobiface.core.app.WallClock;
 import org.mobiface.core.speech.Utterance;
 
@@ -35,7 +36,7 @@ public final class SpeechPlayer {
                             AudioSystem.getLine(new DataLine.Info(SourceDataLine.class, format));
             // About 100 ms of buffer: small enough that the position tracks what is heard.
             sdl.open(format, Math.max(2048, utterance.sampleRate() / 10 * 2));
-            return new AudioClock(new SourceLine(sdl), utterance);
+            return new AudioClock(new SourceLine(sdl, utterance.sampleRate()), utterance);
         } catch (LineUnavailableException | IllegalArgumentException | SecurityException e) {
             return null;
         }
@@ -59,12 +60,17 @@ public final class SpeechPlayer {
         };
     }
 
-    /** javax.sound's line. */
+    /**
+     * javax.sound's line; its position is the {@link HeardPosition}, since ALSA's PulseAudio plugin
+     * reports a period as played the moment the line starts.
+     */
     private static final class SourceLine implements AudioLine {
         private final SourceDataLine line;
+        private final HeardPosition heard;
 
-        SourceLine(SourceDataLine line) {
+        SourceLine(SourceDataLine line, int sampleRate) {
             this.line = line;
+            this.heard = new HeardPosition(sampleRate);
         }
 
         @Override
@@ -74,12 +80,14 @@ public final class SpeechPlayer {
 
         @Override
         public void start() {
+            heard.started();
             line.start();
         }
 
         @Override
         public void stop() {
             line.stop();
+            heard.stopped();
         }
 
         @Override
@@ -89,7 +97,7 @@ public final class SpeechPlayer {
 
         @Override
         public long framePosition() {
-            return line.getLongFramePosition();
+            return heard.of(line.getLongFramePosition());
         }
 
         @Override

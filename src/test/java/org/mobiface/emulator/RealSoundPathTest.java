@@ -26,18 +26,22 @@ import org.mobiface.cli.CliProcess;
  * (../shared/AUDIO.md). The test starts its own daemon in its own runtime folder (its own socket,
  * state, home) and stops only that process. In the recording, after a warm-up marker, the
  * utterance's PCM comes back sample for sample, then silence for the pause in the middle, then the
- * rest sample for sample; and the animation clock read during playback is, in the median and on
- * average, within one frame at 30 fps (so at 15) of the recorded audio position (both on the child
- * JVM's clock: the recording is read from pacat's pipe and time-stamped as it arrives). Mean,
- * median, 95th percentile and worst offset are printed and written to target/real-sound-path.txt.
+ * rest sample for sample; and every reading of the animation clock during playback is within one
+ * frame at 15 fps of the recorded audio position, and within one at 30 fps when the line did not
+ * underrun (both on the child JVM's clock: the recording is read from pacat's pipe and time-stamped
+ * as it arrives). Mean, median, 95th percentile and worst offset are printed and written to
+ * target/real-sound-path.txt.
  *
- * <p>What this sink does not give: each start of playback (the first, the one after the pause, and
- * a restart after an underrun on a loaded machine) may miss or repeat a few milliseconds in the
- * recording, measured 0 to 101 samples at 16 kHz (up to 6 ms), whether the line starts empty or
- * already holding data and whether pause stops it or drains it first. The cause is not established
- * (PulseAudio rewinding the null sink after its monitor captured the block is the suspect). The
- * test allows at most {@link #START_LOSS_LIMIT} samples there, reports the counts, and requires
- * every other sample to be exact.
+ * <p>Every sample is exact: nothing is missed or repeated at any start of playback (the first, the
+ * one after the pause, a restart after an underrun on a loaded machine). That needs the null sink
+ * loaded with {@code norewinds=1}: by default PulseAudio's null sink renders 2 s blocks and rewinds
+ * them when a stream starts, and its monitor, which has already captured the block, then misses or
+ * repeats up to a few milliseconds (0 to 101 samples measured before). The search for each restart
+ * still looks {@link #START_LOSS_LIMIT} samples either side, so a failure says how far off it was.
+ *
+ * <p>Clock readings are bracketed by two timestamps; a reading whose bracket exceeds {@link
+ * RealSoundProbe#BRACKET_NANOS} (the thread was descheduled between them, so it belongs to no
+ * single instant) is left out and counted.
  */
 class RealSoundPathTest {
     @TempDir Path dir;
@@ -57,7 +61,7 @@ class RealSoundPathTest {
                                 "--use-pid-file=no",
                                 "--load=module-null-sink sink_name=nullsink rate="
                                         + RealSoundProbe.RATE
-                                        + " format=s16le channels=1",
+                                        + " format=s16le channels=1 norewinds=1",
                                 "--load=module-native-protocol-unix auth-anonymous=1 socket="
                                         + socket)
                         .redirectErrorStream(true)
@@ -120,7 +124,7 @@ class RealSoundPathTest {
         return true;
     }
 
-    /** Most samples a start of playback may miss (8 ms): measured 0 to 101, see the class. */
+    /** How far either side of a restart the walk looks for where the utterance goes on (8 ms). */
     static final int START_LOSS_LIMIT = 128;
 
     private static void check(Path out) throws IOException {
@@ -146,8 +150,7 @@ class RealSoundPathTest {
         assertTrue(s >= 0, "the utterance's start is in the recording (within 8 ms of its start)");
         int startLoss = s - f;
         // Walk the recording: runs of exact samples, each followed by silence and a restart (the
-        // pause, and any underrun a loaded machine causes) that may miss or repeat a few samples,
-        // never more than START_LOSS_LIMIT.
+        // pause, and any underrun a loaded machine causes) that must miss and repeat nothing.
         List<int[]> runs = new ArrayList<>(); // {recording index, pcm index, length}
         int pi = s;
         int ri = first;
@@ -181,6 +184,10 @@ class RealSoundPathTest {
                             + q
                             + " the playback does not go on within 8 ms: "
                             + runs.size());
+            // Zero samples of the utterance at the resume point look like the pause's silence.
+            while (next > q && pcm[q] == 0) {
+                q++;
+            }
             lost += Math.max(0, next - q);
             repeated += Math.max(0, q - next);
             longestSilence = Math.max(longestSilence, resume - r);
@@ -192,6 +199,7 @@ class RealSoundPathTest {
         // The clock against the recorded position.
         List<long[]> arrivals = pairs(out.resolve("arrivals.bin"));
         List<long[]> clock = pairs(out.resolve("clock.bin"));
+        int unbracketed = Integer.parseInt(Files.readString(out.resolve("unbracketed.txt")).trim());
         double sum = 0;
         double worst = 0;
         int n = 0;
@@ -227,7 +235,8 @@ class RealSoundPathTest {
                         "A/V offset (clock - recorded position) over %d readings: mean %.1f ms,"
                                 + " median |offset| %.1f ms, 95th percentile %.1f ms, worst %.1f ms;"
                                 + " %d runs of exact samples (1 pause, %d other"
-                                + " restarts), %d samples missing and %d repeated at their starts",
+                                + " restarts), %d samples missing and %d repeated at their starts;"
+                                + " %d readings left out (bracket over 1 ms)",
                         n,
                         sum / n * 1000,
                         median * 1000,
@@ -236,15 +245,23 @@ class RealSoundPathTest {
                         runs.size(),
                         runs.size() - 2,
                         lost,
-                        repeated);
+                        repeated,
+                        unbracketed);
         System.out.println("RealSoundPathTest: " + figures);
         Files.writeString(Path.of("target", "real-sound-path.txt"), figures + "\n");
-        // The typical reading within one frame at 30 fps (so at 15 too). Every reading is not
-        // asserted: on a machine loaded far beyond its cores the reading thread is descheduled
-        // between its timestamp and its clock read, and underrun restarts shift the line (worst
-        // seen 87.6 ms at a load average of 25; the figures go to BENCHMARKS.md).
+        // Every reading within one frame at 15 fps, and at 30 fps unless the line underran: the
+        // desktop line's position is the HeardPosition, which holds the plugin's jump at each
+        // start to real time and reads between its block reports. An underrun (a machine loaded
+        // far beyond its cores starves the feeder) breaks the sound itself up; around one the
+        // position may run on one block (50 ms) past the last sample heard.
+        assertTrue(worst < 1.0 / 15, "every reading within one frame at 15 fps: " + figures);
+        if (runs.size() == 2) {
+            assertTrue(worst < 1.0 / 30, "without underruns, within a frame at 30 fps: " + figures);
+        }
         assertTrue(median < 1.0 / 30, "typically within one frame at 30 fps: " + figures);
         assertTrue(Math.abs(sum / n) < 1.0 / 30, "on average within one frame: " + figures);
+        assertEquals(0, lost, "no sample missed at a start of playback: " + figures);
+        assertEquals(0, repeated, "no sample repeated at a start of playback: " + figures);
     }
 
     private static int nonZeroFrom(short[] a, int from) {

@@ -26,6 +26,9 @@ import org.mobiface.speech.freetts.FreeTTSSynthesizer;
  * count and nanoTime per read) and {@code clock.bin} (nanoTime and clock seconds per reading).
  */
 public final class RealSoundProbe {
+    /** Longest a clock reading's two timestamps may be apart for the reading to count (1 ms). */
+    static final long BRACKET_NANOS = 1_000_000;
+
     static final int RATE = 16000;
     static final int PAUSE_MS = 400;
 
@@ -81,10 +84,16 @@ public final class RealSoundProbe {
         clock.start();
         boolean paused = false;
         long half = u.length() / 2;
+        int unbracketed = 0;
         while (!clock.finished()) {
-            long t = System.nanoTime();
+            long t0 = System.nanoTime();
             double s = clock.seconds();
-            readings.add(new long[] {t, Double.doubleToLongBits(s)});
+            long t1 = System.nanoTime();
+            if (t1 - t0 <= BRACKET_NANOS) {
+                readings.add(new long[] {t0 + (t1 - t0) / 2, Double.doubleToLongBits(s)});
+            } else {
+                unbracketed++; // descheduled between the timestamps: no single instant
+            }
             if (!paused && clock.playedFrames() >= half) {
                 paused = true;
                 clock.pause();
@@ -93,6 +102,7 @@ public final class RealSoundProbe {
             }
             Thread.sleep(3);
         }
+        Files.writeString(out.resolve("unbracketed.txt"), unbracketed + "\n");
         Thread.sleep(500); // the last samples reach the monitor
         clock.close();
         pacat.destroy();
