@@ -665,111 +665,149 @@ public final class MorphAwareSimplifier {
         }
     }
 
-    /** A binary min-heap of collapse candidates on primitive arrays, ordered by (cost, u, v). */
+    /**
+     * The collapse candidates: each position vertex's allowed collapses sorted by (cost, v), and a
+     * binary min-heap of the vertices keyed on (cost, u) of their cheapest remaining one. Its top
+     * is the minimum over every candidate in (cost, u, v) order, the order a heap of all candidates
+     * would pop them in, without the stale entries that heap would keep: re-ranking a vertex
+     * replaces its list ({@link #set}).
+     */
     private static final class CollapseQueue {
-        private double[] cost = new double[1024];
-        private int[] from = new int[1024];
-        private int[] to = new int[1024];
-        private int[] version = new int[1024];
+        private final int[][] to;
+        private final double[][] cost;
+        private final int[] count;
+        private final int[] head;
+        private final int[] heap;
+        private final int[] slot; // index in heap, -1 when absent
         private int size;
+
+        CollapseQueue(int vertices) {
+            to = new int[vertices][];
+            cost = new double[vertices][];
+            count = new int[vertices];
+            head = new int[vertices];
+            heap = new int[vertices];
+            slot = new int[vertices];
+            Arrays.fill(slot, -1);
+        }
 
         boolean isEmpty() {
             return size == 0;
         }
 
-        void push(double c, int u, int v, int ver) {
-            if (size == cost.length) {
-                int m = size * 2;
-                cost = Arrays.copyOf(cost, m);
-                from = Arrays.copyOf(from, m);
-                to = Arrays.copyOf(to, m);
-                version = Arrays.copyOf(version, m);
+        /** Replaces u's candidates by the first n of (vs, cs), in any order. */
+        void set(int u, int[] vs, double[] cs, int n) {
+            if (to[u] == null || to[u].length < n) {
+                to[u] = new int[Math.max(n, 8)];
+                cost[u] = new double[Math.max(n, 8)];
             }
-            int i = size++;
-            while (i > 0) {
-                int parent = (i - 1) >>> 1;
-                if (!less(c, u, v, parent)) {
-                    break;
+            int[] t = to[u];
+            double[] c = cost[u];
+            for (int i = 0; i < n; i++) {
+                // insertion by (cost, v): the lists are a ring long
+                double ci = cs[i];
+                int vi = vs[i];
+                int j = i;
+                while (j > 0 && (c[j - 1] > ci || (c[j - 1] == ci && t[j - 1] > vi))) {
+                    t[j] = t[j - 1];
+                    c[j] = c[j - 1];
+                    j--;
                 }
-                move(parent, i);
-                i = parent;
+                t[j] = vi;
+                c[j] = ci;
             }
-            cost[i] = c;
-            from[i] = u;
-            to[i] = v;
-            version[i] = ver;
-        }
-
-        private boolean less(double c, int u, int v, int j) {
-            if (c != cost[j]) {
-                return c < cost[j];
-            }
-            if (u != from[j]) {
-                return u < from[j];
-            }
-            return v < to[j];
-        }
-
-        private void move(int src, int dst) {
-            cost[dst] = cost[src];
-            from[dst] = from[src];
-            to[dst] = to[src];
-            version[dst] = version[src];
-        }
-
-        double topCost() {
-            return cost[0];
+            count[u] = n;
+            head[u] = 0;
+            update(u);
         }
 
         int topFrom() {
-            return from[0];
+            return heap[0];
         }
 
         int topTo() {
-            return to[0];
+            int u = heap[0];
+            return to[u][head[u]];
         }
 
-        int topVersion() {
-            return version[0];
+        double topCost() {
+            int u = heap[0];
+            return cost[u][head[u]];
         }
 
-        void pop() {
-            size--;
-            if (size == 0) {
+        /** Consumes the top candidate; its vertex's next one takes its place. */
+        void advance() {
+            int u = heap[0];
+            head[u]++;
+            update(u);
+        }
+
+        /** Puts u where its current cheapest candidate belongs, or out when it has none. */
+        private void update(int u) {
+            int i = slot[u];
+            if (head[u] >= count[u]) {
+                if (i >= 0) {
+                    int last = heap[--size];
+                    slot[u] = -1;
+                    if (i < size) {
+                        heap[i] = last;
+                        slot[last] = i;
+                        siftDown(siftUp(i));
+                    }
+                }
                 return;
             }
-            double c = cost[size];
-            int u = from[size], v = to[size], ver = version[size];
-            int i = 0;
+            if (i < 0) {
+                i = size++;
+                heap[i] = u;
+                slot[u] = i;
+            }
+            siftDown(siftUp(i));
+        }
+
+        private int siftUp(int i) {
+            int u = heap[i];
+            while (i > 0) {
+                int parent = (i - 1) >>> 1;
+                if (!less(u, heap[parent])) {
+                    break;
+                }
+                heap[i] = heap[parent];
+                slot[heap[i]] = i;
+                i = parent;
+            }
+            heap[i] = u;
+            slot[u] = i;
+            return i;
+        }
+
+        private void siftDown(int i) {
+            int u = heap[i];
             while (true) {
                 int child = 2 * i + 1;
                 if (child >= size) {
                     break;
                 }
-                if (child + 1 < size
-                        && less(cost[child + 1], from[child + 1], to[child + 1], child)) {
+                if (child + 1 < size && less(heap[child + 1], heap[child])) {
                     child++;
                 }
-                if (!lessIdx(child, c, u, v)) {
+                if (!less(heap[child], u)) {
                     break;
                 }
-                move(child, i);
+                heap[i] = heap[child];
+                slot[heap[i]] = i;
                 i = child;
             }
-            cost[i] = c;
-            from[i] = u;
-            to[i] = v;
-            version[i] = ver;
+            heap[i] = u;
+            slot[u] = i;
         }
 
-        private boolean lessIdx(int j, double c, int u, int v) {
-            if (cost[j] != c) {
-                return cost[j] < c;
+        private boolean less(int a, int b) {
+            double ca = cost[a][head[a]], cb = cost[b][head[b]];
+            if (ca != cb) {
+                return ca < cb;
             }
-            if (from[j] != u) {
-                return from[j] < u;
-            }
-            return to[j] < v;
+            return a < b;
         }
     }
 
@@ -782,9 +820,9 @@ public final class MorphAwareSimplifier {
         final int poses; // neutral + targets
         final int errorPoses; // poses counted in the error (1 when target-blind)
         final double diag;
-        double[] pos; // (pose * nv + vertex) * 3
-        float[] inputNormal; // (pose * nv + rep) * 3: summed input triangle normals per pose
-        float[] storedNormal; // (pose * nv + vertex) * 3: the input's normals, 0 where inverted
+        double[] pos; // (vertex * poses + pose) * 3: a vertex's poses side by side
+        float[] inputNormal; // (rep * poses + pose) * 3: summed input triangle normals per pose
+        float[] storedNormal; // (vertex * poses + pose) * 3: the input's normals, 0 where inverted
         int nt;
         int[] tri; // current vertex index per corner
         int[] triPart;
@@ -802,11 +840,14 @@ public final class MorphAwareSimplifier {
         boolean[] removed;
         int[] lock;
         int[] partner;
-        int[] version;
         int nonManifoldEdges;
-        double[] quadric; // ((pose * nv) + rep) * 10
+        double[] quadric; // (rep * errorPoses + pose) * 10: a vertex's quadrics side by side
+        double[] selfCost; // (rep * errorPoses + pose): Q_rep(x_rep), while selfCostValid[rep]
+        boolean[] selfCostValid;
         double[] vertexArea; // by rep, neutral, for error normalisation
-        final CollapseQueue queue = new CollapseQueue();
+        final CollapseQueue queue;
+        int[] candidateTo = new int[16]; // pushCandidates' scratch
+        double[] candidateCost = new double[16];
         double largestError;
         int collapses;
         String note;
@@ -835,6 +876,7 @@ public final class MorphAwareSimplifier {
             this.errorPoses = options.morphAware ? poses : 1;
             this.diag = Math.max(base.boundsDiagonal(), 1e-30);
             this.tolerance = (int) Math.floor(options.targetTriangles * 0.01);
+            this.queue = new CollapseQueue(nv);
         }
 
         /** Dense positions of every pose, summed in float as a blender does (base + delta). */
@@ -842,8 +884,10 @@ public final class MorphAwareSimplifier {
             float[] p = base.positionsView();
             pos = new double[poses * nv * 3];
             float[] scratch = p.clone();
-            for (int i = 0; i < p.length; i++) {
-                pos[i] = p[i];
+            for (int i = 0; i < nv; i++) {
+                for (int k = 0; k < 3; k++) {
+                    pos[i * poses * 3 + k] = p[i * 3 + k];
+                }
             }
             List<MorphTarget> targets = input.targets();
             for (int t = 0; t < targets.size(); t++) {
@@ -855,9 +899,10 @@ public final class MorphAwareSimplifier {
                         scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k] + d[i * 3 + k];
                     }
                 }
-                int off = (t + 1) * nv * 3;
-                for (int i = 0; i < p.length; i++) {
-                    pos[off + i] = scratch[i];
+                for (int i = 0; i < nv; i++) {
+                    for (int k = 0; k < 3; k++) {
+                        pos[(i * poses + t + 1) * 3 + k] = scratch[i * 3 + k];
+                    }
                 }
                 for (int i = 0; i < tv.length; i++) {
                     for (int k = 0; k < 3; k++) {
@@ -876,14 +921,13 @@ public final class MorphAwareSimplifier {
             for (int i = 0; i < nv; i++) {
                 order[i] = i;
             }
-            final int stride = nv * 3;
             Arrays.sort(
                     order,
                     (a, b) -> {
                         for (int p = 0; p < poses; p++) {
                             for (int k = 0; k < 3; k++) {
-                                double x = pos[p * stride + a * 3 + k];
-                                double y = pos[p * stride + b * 3 + k];
+                                double x = pos[(a * poses + p) * 3 + k];
+                                double y = pos[(b * poses + p) * 3 + k];
                                 if (x < y) {
                                     return -1;
                                 }
@@ -964,14 +1008,12 @@ public final class MorphAwareSimplifier {
             lock = new int[nv];
             partner = new int[nv];
             Arrays.fill(partner, -1);
-            version = new int[nv];
         }
 
         private boolean samePosition(int a, int b) {
-            int stride = nv * 3;
             for (int p = 0; p < poses; p++) {
                 for (int k = 0; k < 3; k++) {
-                    if (pos[p * stride + a * 3 + k] != pos[p * stride + b * 3 + k]) {
+                    if (pos[(a * poses + p) * 3 + k] != pos[(b * poses + p) * 3 + k]) {
                         return false;
                     }
                 }
@@ -1111,7 +1153,7 @@ public final class MorphAwareSimplifier {
                 for (int p = 0; p < poses; p++) {
                     double len = normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
                     for (int c = 0; c < 3; c++) {
-                        int o = (p * nv + rep[tri[3 * t + c]]) * 3;
+                        int o = (rep[tri[3 * t + c]] * poses + p) * 3;
                         for (int k = 0; k < 3; k++) {
                             inputNormal[o + k] += (float) (n[k] * len);
                         }
@@ -1122,23 +1164,24 @@ public final class MorphAwareSimplifier {
             // may be missing or inverted: those vertices are judged by the winding alone).
             float[] n0 = base.normalsView();
             storedNormal = new float[poses * nv * 3];
-            for (int p = 0; p < poses; p++) {
-                System.arraycopy(n0, 0, storedNormal, p * nv * 3, n0.length);
+            for (int i = 0; i < nv; i++) {
+                for (int p = 0; p < poses; p++) {
+                    System.arraycopy(n0, i * 3, storedNormal, (i * poses + p) * 3, 3);
+                }
             }
             List<MorphTarget> targets = input.targets();
             for (int t = 0; t < targets.size(); t++) {
                 int[] tv = targets.get(t).verticesView();
                 float[] nd = targets.get(t).normalDeltasView();
-                int off = (t + 1) * nv * 3;
                 for (int i = 0; i < tv.length; i++) {
                     for (int k = 0; k < 3; k++) {
-                        storedNormal[off + tv[i] * 3 + k] += nd[i * 3 + k];
+                        storedNormal[(tv[i] * poses + t + 1) * 3 + k] += nd[i * 3 + k];
                     }
                 }
             }
             for (int p = 0; p < poses; p++) {
                 for (int i = 0; i < nv; i++) {
-                    int o = (p * nv + i) * 3, g = (p * nv + rep[i]) * 3;
+                    int o = (i * poses + p) * 3, g = (rep[i] * poses + p) * 3;
                     double dot = 0;
                     for (int k = 0; k < 3; k++) {
                         dot += storedNormal[o + k] * inputNormal[g + k];
@@ -1184,13 +1227,10 @@ public final class MorphAwareSimplifier {
             int[] known = new int[nv * cap];
             boolean[] overflow = new boolean[nv];
             for (int p = 0; p < poses; p++) {
-                int off = p * nv * 3;
                 for (int k = 0; k < reps; k++) {
                     int v = list[k];
-                    key[k] =
-                            pos[off + v * 3]
-                                    + 0.71 * pos[off + v * 3 + 1]
-                                    + 0.37 * pos[off + v * 3 + 2];
+                    int o = (v * poses + p) * 3;
+                    key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
                     order[k] = k;
                 }
                 Arrays.sort(
@@ -1207,9 +1247,10 @@ public final class MorphAwareSimplifier {
                             b < reps && key[order[b]] - key[ia] <= reach && !overflow[va];
                             b++) {
                         int vb = list[order[b]];
-                        double dx = pos[off + va * 3] - pos[off + vb * 3];
-                        double dy = pos[off + va * 3 + 1] - pos[off + vb * 3 + 1];
-                        double dz = pos[off + va * 3 + 2] - pos[off + vb * 3 + 2];
+                        int oa = (va * poses + p) * 3, ob = (vb * poses + p) * 3;
+                        double dx = pos[oa] - pos[ob];
+                        double dy = pos[oa + 1] - pos[ob + 1];
+                        double dz = pos[oa + 2] - pos[ob + 2];
                         if (dx * dx + dy * dy + dz * dz <= tol2) {
                             if (isKnown(known, recorded, va, vb, cap)) {
                                 continue;
@@ -1401,6 +1442,8 @@ public final class MorphAwareSimplifier {
          */
         void computePoseQuadrics() {
             quadric = new double[errorPoses * nv * 10];
+            selfCost = new double[errorPoses * nv];
+            selfCostValid = new boolean[nv];
             vertexArea = new double[nv];
             double[] n = new double[3];
             double[] partWeight = new double[base.parts().size()];
@@ -1488,7 +1531,7 @@ public final class MorphAwareSimplifier {
                 }
                 double w = REGULARIZATION * vertexArea[u];
                 double x = px(0, u), y = py(0, u), z = pz(0, u);
-                int q = u * 10;
+                int q = u * errorPoses * 10;
                 quadric[q] += w;
                 quadric[q + 1] += w;
                 quadric[q + 2] += w;
@@ -1500,7 +1543,7 @@ public final class MorphAwareSimplifier {
         }
 
         private void addPlane(int p, int r, double a, double b, double c, double d, double w) {
-            int q = (p * nv + r) * 10;
+            int q = (r * errorPoses + p) * 10;
             quadric[q] += w * a * a;
             quadric[q + 1] += w * b * b;
             quadric[q + 2] += w * c * c;
@@ -1513,43 +1556,55 @@ public final class MorphAwareSimplifier {
             quadric[q + 9] += w * d * d;
         }
 
-        /** (Q_u + Q_v)(x_v) summed over the error poses: the Garland-Heckbert collapse cost. */
+        /**
+         * (Q_u + Q_v)(x_v) summed over the error poses: the Garland-Heckbert collapse cost.
+         * Q_v(x_v) depends on v alone and is kept per pose until v's quadric changes ({@link
+         * #apply}).
+         */
         private double collapseCost(int u, int v) {
+            if (!selfCostValid[v]) {
+                for (int p = 0; p < errorPoses; p++) {
+                    int q = (v * errorPoses + p) * 10, o = (v * poses + p) * 3;
+                    selfCost[v * errorPoses + p] = quadricAt(q, pos[o], pos[o + 1], pos[o + 2]);
+                }
+                selfCostValid[v] = true;
+            }
             double sum = 0;
             for (int p = 0; p < errorPoses; p++) {
-                int qu = (p * nv + u) * 10, qv = (p * nv + v) * 10;
-                double x = px(p, v), y = py(p, v), z = pz(p, v);
+                int o = (v * poses + p) * 3;
                 double e = 0;
-                for (int s = 0; s < 2; s++) {
-                    int q = s == 0 ? qu : qv;
-                    e +=
-                            quadric[q] * x * x
-                                    + quadric[q + 1] * y * y
-                                    + quadric[q + 2] * z * z
-                                    + 2
-                                            * (quadric[q + 3] * x * y
-                                                    + quadric[q + 4] * x * z
-                                                    + quadric[q + 5] * y * z
-                                                    + quadric[q + 6] * x
-                                                    + quadric[q + 7] * y
-                                                    + quadric[q + 8] * z)
-                                    + quadric[q + 9];
-                }
+                e += quadricAt((u * errorPoses + p) * 10, pos[o], pos[o + 1], pos[o + 2]);
+                e += selfCost[v * errorPoses + p];
                 sum += Math.max(e, 0);
             }
             return sum;
         }
 
+        /** The quadric at {@code q} evaluated at (x, y, z). */
+        private double quadricAt(int q, double x, double y, double z) {
+            return quadric[q] * x * x
+                    + quadric[q + 1] * y * y
+                    + quadric[q + 2] * z * z
+                    + 2
+                            * (quadric[q + 3] * x * y
+                                    + quadric[q + 4] * x * z
+                                    + quadric[q + 5] * y * z
+                                    + quadric[q + 6] * x
+                                    + quadric[q + 7] * y
+                                    + quadric[q + 8] * z)
+                    + quadric[q + 9];
+        }
+
         private double px(int p, int i) {
-            return pos[(p * nv + i) * 3];
+            return pos[(i * poses + p) * 3];
         }
 
         private double py(int p, int i) {
-            return pos[(p * nv + i) * 3 + 1];
+            return pos[(i * poses + p) * 3 + 1];
         }
 
         private double pz(int p, int i) {
-            return pos[(p * nv + i) * 3 + 2];
+            return pos[(i * poses + p) * 3 + 2];
         }
 
         /** Writes the unit normal of (a, b, c) in pose p into n and returns |cross|, or 0. */
@@ -1583,46 +1638,50 @@ public final class MorphAwareSimplifier {
          * following (the cost counts both).
          */
         private void pushCandidates(int u) {
-            if (removed[u] || lock[u] != 0) {
-                return;
-            }
-            ring(u, ringU);
-            if (ringU.features != 0 && ringU.features != 2) {
-                return;
-            }
-            int ver = version[u];
-            for (int k = 0; k < ringU.size; k++) {
-                if (ringU.features == 2 && !ringU.feature[k]) {
-                    continue;
-                }
-                int v = ringU.vertex[k];
-                double cost = collapseCost(u, v);
-                int pu = partner[u];
-                if (pu >= 0) {
-                    int pv = partner[v];
-                    if (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv]) {
-                        continue;
+            int n = 0;
+            if (!removed[u] && lock[u] == 0) {
+                ring(u, ringU);
+                if (ringU.features == 0 || ringU.features == 2) {
+                    for (int k = 0; k < ringU.size; k++) {
+                        if (ringU.features == 2 && !ringU.feature[k]) {
+                            continue;
+                        }
+                        int v = ringU.vertex[k];
+                        double cost = collapseCost(u, v);
+                        int pu = partner[u];
+                        if (pu >= 0) {
+                            int pv = partner[v];
+                            if (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv]) {
+                                continue;
+                            }
+                            cost += collapseCost(pu, pv);
+                        }
+                        if (n == candidateTo.length) {
+                            candidateTo = Arrays.copyOf(candidateTo, 2 * n);
+                            candidateCost = Arrays.copyOf(candidateCost, 2 * n);
+                        }
+                        candidateTo[n] = v;
+                        candidateCost[n++] = cost;
                     }
-                    cost += collapseCost(pu, pv);
                 }
-                queue.push(cost, u, v, ver);
             }
+            queue.set(u, candidateTo, candidateCost, n);
         }
 
         /**
-         * Pops collapses cheapest first and applies the valid ones until the budget is met. An
-         * entry is stale when its vertex's version moved on (its neighbourhood or quadric changed);
-         * the vertex was re-pushed then. Collapses that would undershoot the budget by more than
-         * the tolerance are skipped, so the count lands within it.
+         * Takes collapses cheapest first and applies the valid ones until the budget is met. A
+         * vertex whose neighbourhood or quadric changed was re-ranked (its list replaced); a
+         * candidate found invalid is dropped until then. Collapses that would undershoot the budget
+         * by more than the tolerance are skipped, so the count lands within it.
          */
         void collapseEdges() {
             int target = options.targetTriangles;
             int low = target - tolerance;
             while (liveTriangles > target && !queue.isEmpty()) {
-                int u = queue.topFrom(), v = queue.topTo(), ver = queue.topVersion();
+                int u = queue.topFrom(), v = queue.topTo();
                 double cost = queue.topCost();
-                queue.pop();
-                if (removed[u] || removed[v] || version[u] != ver) {
+                queue.advance();
+                if (removed[u] || removed[v]) {
                     continue;
                 }
                 int pu = partner[u];
@@ -1646,8 +1705,10 @@ public final class MorphAwareSimplifier {
                 // The pairs are independent (no shared ring), so collapsing (u, v) leaves the
                 // partner's triangles and thus its wedge map as canCollapse found them.
                 apply(u, v, edgeWedges);
+                pushCandidates(u); // removed: no candidates left
                 if (pu >= 0) {
                     apply(pu, pv, partnerWedges);
+                    pushCandidates(pu);
                 }
                 double covered = vertexArea[v] + (pu >= 0 ? vertexArea[pv] : 0);
                 largestError =
@@ -1714,7 +1775,6 @@ public final class MorphAwareSimplifier {
         }
 
         private void bump(int w) {
-            version[w]++;
             pushCandidates(w);
         }
 
@@ -1839,16 +1899,17 @@ public final class MorphAwareSimplifier {
             double bx = px(p, b) - ax, by = py(p, b) - ay, bz = pz(p, b) - az;
             double vx = px(p, v) - ax, vy = py(p, v) - ay, vz = pz(p, v) - az;
             double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
-            int o = p * nv * 3, iv = o + 3 * rep[v], ia = o + 3 * rep[a], ib = o + 3 * rep[b];
+            int iv = (rep[v] * poses + p) * 3, ia = (rep[a] * poses + p) * 3;
+            int ib = (rep[b] * poses + p) * 3;
             double sx = inputNormal[iv] + inputNormal[ia] + inputNormal[ib];
             double sy = inputNormal[iv + 1] + inputNormal[ia + 1] + inputNormal[ib + 1];
             double sz = inputNormal[iv + 2] + inputNormal[ia + 2] + inputNormal[ib + 2];
             if (nx * sx + ny * sy + nz * sz <= 0) {
                 return true;
             }
-            iv = o + 3 * v;
-            ia = o + 3 * a;
-            ib = o + 3 * b;
+            iv = (v * poses + p) * 3;
+            ia = (a * poses + p) * 3;
+            ib = (b * poses + p) * 3;
             sx = storedNormal[iv] + storedNormal[ia] + storedNormal[ib];
             sy = storedNormal[iv + 1] + storedNormal[ia + 1] + storedNormal[ib + 1];
             sz = storedNormal[iv + 2] + storedNormal[ia + 2] + storedNormal[ib + 2];
@@ -1902,11 +1963,12 @@ public final class MorphAwareSimplifier {
             vertexTriCount[u] = 0;
             removed[u] = true;
             for (int p = 0; p < errorPoses; p++) {
-                int qu = (p * nv + u) * 10, qv = (p * nv + v) * 10;
+                int qu = (u * errorPoses + p) * 10, qv = (v * errorPoses + p) * 10;
                 for (int k = 0; k < 10; k++) {
                     quadric[qv + k] += quadric[qu + k];
                 }
             }
+            selfCostValid[v] = false;
             vertexArea[v] += vertexArea[u];
         }
 
