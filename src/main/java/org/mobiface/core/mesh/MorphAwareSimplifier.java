@@ -679,6 +679,7 @@ public final class MorphAwareSimplifier {
         private final int[] head;
         private final int[] heap;
         private final int[] slot; // index in heap, -1 when absent
+        private final int[] stamp; // the collapse count when the list was set
         private int size;
 
         CollapseQueue(int vertices) {
@@ -689,14 +690,34 @@ public final class MorphAwareSimplifier {
             heap = new int[vertices];
             slot = new int[vertices];
             Arrays.fill(slot, -1);
+            stamp = new int[vertices];
+        }
+
+        /**
+         * The cost u's list gave the collapse into v, or NaN when the list lacks it or was set
+         * before {@code since} (a collapse count).
+         */
+        double listed(int u, int v, int since) {
+            if (stamp[u] < since) {
+                return Double.NaN;
+            }
+            for (int i = 0; i < count[u]; i++) {
+                if (to[u][i] == v) {
+                    return cost[u][i];
+                }
+            }
+            return Double.NaN;
         }
 
         boolean isEmpty() {
             return size == 0;
         }
 
-        /** Replaces u's candidates by the first n of (vs, cs), in any order. */
-        void set(int u, int[] vs, double[] cs, int n) {
+        /**
+         * Replaces u's candidates by the first n of (vs, cs), in any order, at collapse count s.
+         */
+        void set(int u, int[] vs, double[] cs, int n, int s) {
+            stamp[u] = s;
             if (to[u] == null || to[u].length < n) {
                 to[u] = new int[Math.max(n, 8)];
                 cost[u] = new double[Math.max(n, 8)];
@@ -844,6 +865,7 @@ public final class MorphAwareSimplifier {
         double[] quadric; // (rep * errorPoses + pose) * 10: a vertex's quadrics side by side
         double[] selfCost; // (rep * errorPoses + pose): Q_rep(x_rep), while selfCostValid[rep]
         boolean[] selfCostValid;
+        int[] quadricChanged; // by rep: the collapse count after the last collapse into it
         double[] vertexArea; // by rep, neutral, for error normalisation
         final CollapseQueue queue;
         int[] candidateTo = new int[16]; // pushCandidates' scratch
@@ -1218,7 +1240,8 @@ public final class MorphAwareSimplifier {
             long[] pairs = new long[16];
             int pairCount = 0;
             double[] key = new double[reps];
-            Integer[] order = new Integer[reps];
+            int[] order = new int[reps];
+            int[] sortScratch = new int[reps];
             double tol2 = tol * tol;
             // Pairs recorded per vertex, capped: a pose that squeezes many vertices onto one point
             // would otherwise cost k² pairs; a vertex at the cap has several partners anyway.
@@ -1233,12 +1256,7 @@ public final class MorphAwareSimplifier {
                     key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
                     order[k] = k;
                 }
-                Arrays.sort(
-                        order,
-                        (a, b) -> {
-                            int c = Double.compare(key[a], key[b]);
-                            return c != 0 ? c : Integer.compare(a, b);
-                        });
+                sortByKey(order, sortScratch, key, 0, reps);
                 double reach = tol * 2.08;
                 for (int a = 0; a < reps; a++) {
                     int ia = order[a];
@@ -1310,6 +1328,42 @@ public final class MorphAwareSimplifier {
                         changed = true;
                     }
                 }
+            }
+        }
+
+        /**
+         * Sorts order[from, to) by (key, index) as {@code Double.compare} orders keys: a stable
+         * merge sort on primitives (the entries start in index order, so ties stay by index).
+         */
+        private static void sortByKey(int[] order, int[] scratch, double[] key, int from, int to) {
+            if (to - from < 16) {
+                for (int i = from + 1; i < to; i++) {
+                    int x = order[i];
+                    int j = i;
+                    while (j > from && Double.compare(key[order[j - 1]], key[x]) > 0) {
+                        order[j] = order[j - 1];
+                        j--;
+                    }
+                    order[j] = x;
+                }
+                return;
+            }
+            int mid = (from + to) >>> 1;
+            sortByKey(order, scratch, key, from, mid);
+            sortByKey(order, scratch, key, mid, to);
+            System.arraycopy(order, from, scratch, from, to - from);
+            int i = from, j = mid, k = from;
+            while (i < mid && j < to) {
+                order[k++] =
+                        Double.compare(key[scratch[j]], key[scratch[i]]) < 0
+                                ? scratch[j++]
+                                : scratch[i++];
+            }
+            while (i < mid) {
+                order[k++] = scratch[i++];
+            }
+            while (j < to) {
+                order[k++] = scratch[j++];
             }
         }
 
@@ -1444,6 +1498,7 @@ public final class MorphAwareSimplifier {
             quadric = new double[errorPoses * nv * 10];
             selfCost = new double[errorPoses * nv];
             selfCostValid = new boolean[nv];
+            quadricChanged = new int[nv];
             vertexArea = new double[nv];
             double[] n = new double[3];
             double[] partWeight = new double[base.parts().size()];
@@ -1647,14 +1702,25 @@ public final class MorphAwareSimplifier {
                             continue;
                         }
                         int v = ringU.vertex[k];
-                        double cost = collapseCost(u, v);
-                        int pu = partner[u];
-                        if (pu >= 0) {
-                            int pv = partner[v];
-                            if (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv]) {
-                                continue;
+                        int pu = partner[u], pv = pu >= 0 ? partner[v] : -1;
+                        if (pu >= 0
+                                && (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv])) {
+                            continue;
+                        }
+                        // The cost depends on the quadrics of u, v and their partners alone: u's
+                        // previous list still has it when none of them changed since.
+                        int since =
+                                Math.max(
+                                        Math.max(quadricChanged[u], quadricChanged[v]),
+                                        pu >= 0
+                                                ? Math.max(quadricChanged[pu], quadricChanged[pv])
+                                                : 0);
+                        double cost = queue.listed(u, v, since);
+                        if (Double.isNaN(cost)) {
+                            cost = collapseCost(u, v);
+                            if (pu >= 0) {
+                                cost += collapseCost(pu, pv);
                             }
-                            cost += collapseCost(pu, pv);
                         }
                         if (n == candidateTo.length) {
                             candidateTo = Arrays.copyOf(candidateTo, 2 * n);
@@ -1665,7 +1731,7 @@ public final class MorphAwareSimplifier {
                     }
                 }
             }
-            queue.set(u, candidateTo, candidateCost, n);
+            queue.set(u, candidateTo, candidateCost, n, collapses);
         }
 
         /**
@@ -1969,6 +2035,7 @@ public final class MorphAwareSimplifier {
                 }
             }
             selfCostValid[v] = false;
+            quadricChanged[v] = collapses + 1;
             vertexArea[v] += vertexArea[u];
         }
 
