@@ -99,6 +99,7 @@ public final class MorphAwareSimplifier {
         private final double contactTolerance;
         private final boolean dropDegenerateTriangles;
         private final String[] dropParts;
+        private final String[] looseFeaturePoints;
         private final String[] weightedParts;
         private final double[] partWeights;
 
@@ -110,6 +111,7 @@ public final class MorphAwareSimplifier {
             this.contactTolerance = b.contactTolerance;
             this.dropDegenerateTriangles = b.dropDegenerateTriangles;
             this.dropParts = b.dropParts.clone();
+            this.looseFeaturePoints = b.looseFeaturePoints.clone();
             this.weightedParts = b.weightedParts.toArray(new String[0]);
             this.partWeights = new double[weightedParts.length];
             for (int i = 0; i < partWeights.length; i++) {
@@ -157,6 +159,20 @@ public final class MorphAwareSimplifier {
             return dropDegenerateTriangles;
         }
 
+        /** Ids of the feature points not locked (a copy). */
+        public String[] looseFeaturePoints() {
+            return looseFeaturePoints.clone();
+        }
+
+        boolean locksFeaturePoint(String id) {
+            for (String loose : looseFeaturePoints) {
+                if (loose.equals(id)) {
+                    return false;
+                }
+            }
+            return true;
+        }
+
         /** Names of parts left out of the result (a copy). */
         public String[] dropParts() {
             return dropParts.clone();
@@ -171,6 +187,7 @@ public final class MorphAwareSimplifier {
             private double contactTolerance = 1e-4;
             private boolean dropDegenerateTriangles;
             private String[] dropParts = new String[0];
+            private String[] looseFeaturePoints = new String[0];
             private final List<String> weightedParts = new ArrayList<>();
             private final List<Double> partWeights = new ArrayList<>();
 
@@ -256,6 +273,18 @@ public final class MorphAwareSimplifier {
              */
             public Builder dropParts(String... names) {
                 this.dropParts = names.clone();
+                return this;
+            }
+
+            /**
+             * Feature points not locked (none by default): the surface may be simplified through
+             * them, and each stays in the result as a vertex of its own, at its position and with
+             * its deltas, so it still moves with the targets exactly, like a feature point of a
+             * dropped part. For points that only placed the sculpt (cheeks, brows, chin) and that
+             * nothing measures on the level. Unknown ids are ignored.
+             */
+            public Builder looseFeaturePoints(String... ids) {
+                this.looseFeaturePoints = ids.clone();
                 return this;
             }
 
@@ -373,11 +402,21 @@ public final class MorphAwareSimplifier {
                     "input has " + base.triangleCount() + " triangles, at or below the target");
         }
         Run run = new Run(mesh, options);
-        run.loadPoses();
+        run.pos = Run.loadPoses(mesh.base(), mesh.targets());
         run.buildAdjacency();
         run.weldTexturePoles();
-        run.sumInputNormals();
-        run.findContacts();
+        float[][] normals =
+                Run.sumInputNormals(
+                        run.pos, run.tri, run.triAlive, run.rep, mesh.base(), mesh.targets());
+        run.inputNormal = normals[0];
+        run.storedNormal = normals[1];
+        run.partner =
+                Run.findContacts(
+                        run.pos,
+                        run.poses,
+                        run.livePositionVertices(),
+                        options.contactTolerance * run.diag,
+                        run.lock);
         run.classifyVertices();
         run.computePoseQuadrics();
         run.rankEdgeCollapses();
@@ -901,17 +940,20 @@ public final class MorphAwareSimplifier {
             this.queue = new CollapseQueue(nv);
         }
 
-        /** Dense positions of every pose, summed in float as a blender does (base + delta). */
-        void loadPoses() {
+        /**
+         * Dense positions of every pose, summed in float as a blender does (base + delta): {@code
+         * (vertex * poses + pose) * 3}, pose 0 the neutral, pose t + 1 target t.
+         */
+        static double[] loadPoses(Mesh base, List<MorphTarget> targets) {
             float[] p = base.positionsView();
-            pos = new double[poses * nv * 3];
+            int nv = base.vertexCount(), poses = 1 + targets.size();
+            double[] pos = new double[poses * nv * 3];
             float[] scratch = p.clone();
             for (int i = 0; i < nv; i++) {
                 for (int k = 0; k < 3; k++) {
                     pos[i * poses * 3 + k] = p[i * 3 + k];
                 }
             }
-            List<MorphTarget> targets = input.targets();
             for (int t = 0; t < targets.size(); t++) {
                 MorphTarget target = targets.get(t);
                 int[] tv = target.verticesView();
@@ -932,6 +974,7 @@ public final class MorphAwareSimplifier {
                     }
                 }
             }
+            return pos;
         }
 
         /**
@@ -1028,8 +1071,6 @@ public final class MorphAwareSimplifier {
             }
             removed = new boolean[nv];
             lock = new int[nv];
-            partner = new int[nv];
-            Arrays.fill(partner, -1);
         }
 
         private boolean samePosition(int a, int b) {
@@ -1163,17 +1204,32 @@ public final class MorphAwareSimplifier {
         /**
          * Per pose, each position vertex's sum of the area-weighted normals of its input triangles:
          * the input surface's orientation there, from its positions and winding (not from its
-         * stored normals, which a file may lack or have inverted).
+         * stored normals, which a file may lack or have inverted); and the stored normals of every
+         * pose where they agree with it (0 where they do not).
+         *
+         * @param pos every pose's positions ({@link #loadPoses})
+         * @param tri the input triangles' vertex indices
+         * @param triAlive which of them count
+         * @param rep each vertex index's position vertex
+         * @return {summed by (rep * poses + pose) * 3, stored by (vertex * poses + pose) * 3}
          */
-        void sumInputNormals() {
-            inputNormal = new float[poses * nv * 3];
+        static float[][] sumInputNormals(
+                double[] pos,
+                int[] tri,
+                boolean[] triAlive,
+                int[] rep,
+                Mesh base,
+                List<MorphTarget> targets) {
+            int nv = base.vertexCount(), poses = 1 + targets.size(), nt = triAlive.length;
+            float[] inputNormal = new float[poses * nv * 3];
             double[] n = new double[3];
             for (int t = 0; t < nt; t++) {
                 if (!triAlive[t]) {
                     continue;
                 }
                 for (int p = 0; p < poses; p++) {
-                    double len = normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
+                    double len =
+                            normal(pos, poses, p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
                     for (int c = 0; c < 3; c++) {
                         int o = (rep[tri[3 * t + c]] * poses + p) * 3;
                         for (int k = 0; k < 3; k++) {
@@ -1185,13 +1241,12 @@ public final class MorphAwareSimplifier {
             // The stored normals, per pose, where they agree with the winding (a file's normals
             // may be missing or inverted: those vertices are judged by the winding alone).
             float[] n0 = base.normalsView();
-            storedNormal = new float[poses * nv * 3];
+            float[] storedNormal = new float[poses * nv * 3];
             for (int i = 0; i < nv; i++) {
                 for (int p = 0; p < poses; p++) {
                     System.arraycopy(n0, i * 3, storedNormal, (i * poses + p) * 3, 3);
                 }
             }
-            List<MorphTarget> targets = input.targets();
             for (int t = 0; t < targets.size(); t++) {
                 int[] tv = targets.get(t).verticesView();
                 float[] nd = targets.get(t).normalDeltasView();
@@ -1213,30 +1268,46 @@ public final class MorphAwareSimplifier {
                     }
                 }
             }
+            return new float[][] {inputNormal, storedNormal};
+        }
+
+        /** The position vertices with live triangles, ascending. */
+        int[] livePositionVertices() {
+            int n = 0;
+            for (int i = 0; i < nv; i++) {
+                if (rep[i] == i && vertexTriCount[i] > 0) {
+                    n++;
+                }
+            }
+            int[] list = new int[n];
+            n = 0;
+            for (int i = 0; i < nv; i++) {
+                if (rep[i] == i && vertexTriCount[i] > 0) {
+                    list[n++] = i;
+                }
+            }
+            return list;
         }
 
         /**
          * Finds vertex pairs that meet in some pose but are distinct position vertices (closures).
          * A sweep along a skewed axis per pose; pairs with more than one partner are locked.
+         *
+         * @param pos every pose's positions, as {@link #loadPoses} makes them
+         * @param list the position vertices to pair (ascending)
+         * @param tol the contact distance, model units (0 or less: no contacts)
+         * @param lock per vertex index, read and written: {@code LOCK_CONTACT} is or-ed into the
+         *     vertices of a contact group
+         * @return each vertex's partner, -1 for none
          */
-        void findContacts() {
-            double tol = options.contactTolerance * diag;
+        static int[] findContacts(double[] pos, int poses, int[] list, double tol, int[] lock) {
+            int nv = lock.length;
+            int[] partner = new int[nv];
+            Arrays.fill(partner, -1);
             if (tol <= 0) {
-                return;
+                return partner;
             }
-            int reps = 0;
-            for (int i = 0; i < nv; i++) {
-                if (rep[i] == i && vertexTriCount[i] > 0) {
-                    reps++;
-                }
-            }
-            int[] list = new int[reps];
-            reps = 0;
-            for (int i = 0; i < nv; i++) {
-                if (rep[i] == i && vertexTriCount[i] > 0) {
-                    list[reps++] = i;
-                }
-            }
+            int reps = list.length;
             long[] pairs = new long[16];
             int pairCount = 0;
             double[] key = new double[reps];
@@ -1329,6 +1400,7 @@ public final class MorphAwareSimplifier {
                     }
                 }
             }
+            return partner;
         }
 
         /**
@@ -1391,7 +1463,9 @@ public final class MorphAwareSimplifier {
                 lock[rep[v]] |= LOCK_USER;
             }
             for (FeaturePoint fp : input.featurePoints().values()) {
-                lock[rep[fp.vertex()]] |= LOCK_FEATURE_POINT;
+                if (options.locksFeaturePoint(fp.id())) {
+                    lock[rep[fp.vertex()]] |= LOCK_FEATURE_POINT;
+                }
             }
             for (int u = 0; u < nv; u++) {
                 if (rep[u] != u || vertexTriCount[u] == 0) {
@@ -1664,8 +1738,16 @@ public final class MorphAwareSimplifier {
 
         /** Writes the unit normal of (a, b, c) in pose p into n and returns |cross|, or 0. */
         private double normal(int p, int a, int b, int c, double[] n) {
-            double ux = px(p, b) - px(p, a), uy = py(p, b) - py(p, a), uz = pz(p, b) - pz(p, a);
-            double vx = px(p, c) - px(p, a), vy = py(p, c) - py(p, a), vz = pz(p, c) - pz(p, a);
+            return normal(pos, poses, p, a, b, c, n);
+        }
+
+        private static double normal(
+                double[] pos, int poses, int p, int a, int b, int c, double[] n) {
+            int ia = (a * poses + p) * 3, ib = (b * poses + p) * 3, ic = (c * poses + p) * 3;
+            double ux = pos[ib] - pos[ia], uy = pos[ib + 1] - pos[ia + 1];
+            double uz = pos[ib + 2] - pos[ia + 2];
+            double vx = pos[ic] - pos[ia], vy = pos[ic + 1] - pos[ia + 1];
+            double vz = pos[ic + 2] - pos[ia + 2];
             double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
             double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
             if (len == 0) {
