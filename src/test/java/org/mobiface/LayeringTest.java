@@ -10,6 +10,7 @@ import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
 import org.junit.jupiter.api.Test;
+import org.mobiface.core.render.Framing;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.EmulatorSession;
 import org.mobiface.emulator.EmulatorWindow;
@@ -49,6 +50,7 @@ class LayeringTest {
                                                         EmulatorWindow.class,
                                                         SpeechPlayer.class,
                                                         GlApi.class,
+                                                        Framing.class,
                                                         GlInfo.class,
                                                         GlUnavailableException.class,
                                                         OffscreenRenderer.class,
@@ -65,7 +67,12 @@ class LayeringTest {
                 .should()
                 .dependOnClassesThat(
                         resideInAPackage("org.mobiface.emulator..")
-                                .and(not(belongToAnyOf(GlApi.class, OffscreenRenderer.class))))
+                                .and(
+                                        not(
+                                                belongToAnyOf(
+                                                        GlApi.class,
+                                                        Framing.class,
+                                                        OffscreenRenderer.class))))
                 .because(
                         "exporters write files; the window, the session and the sound are not theirs")
                 .check(MAIN);

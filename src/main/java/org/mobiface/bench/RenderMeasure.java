@@ -6,6 +6,7 @@ import org.mobiface.core.anim.Performance;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.Framing;
 import org.mobiface.core.rig.RiggedAnimation;
 import org.mobiface.emulator.DeviceProfile;
 import org.mobiface.emulator.gl.BareMeshDraw;
@@ -64,7 +65,8 @@ public final class RenderMeasure {
         FrameTimings timings = new FrameTimings();
         double loopMs;
         String gl;
-        try (OffscreenRenderer r = OffscreenRenderer.open(model, api, w, h, 0.0, fixed)) {
+        try (OffscreenRenderer r =
+                OffscreenRenderer.open(model, api, w, h, 0.0, fixed, Framing.FACE)) {
             gl = r.glInfo().toString();
             frames(rig, modelWeights, r, image, animFrames, warmup, null);
             long t0 = System.nanoTime();

@@ -6,7 +6,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
-import java.util.function.Function;
 import org.mobiface.core.app.FrameTimings;
 import org.mobiface.core.app.FrameTimings.Stage;
 import org.mobiface.core.app.MidletHost;
@@ -14,6 +13,7 @@ import org.mobiface.core.app.RenderLoop;
 import org.mobiface.core.app.RiggedScene;
 import org.mobiface.core.app.TalkingHeadMidlet;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.Framing;
 import org.mobiface.core.rig.RoleMapping;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
@@ -48,12 +48,20 @@ public final class EmulatorSession {
      * @param api the GL pipeline (the profile's, or the {@code --gl} override)
      * @param title the window title
      * @param exitWhenDone end the session when the head is done speaking and input has ended
+     * @param framing what the camera fits on screen
      */
-    public record Settings(DeviceProfile device, GlApi api, String title, boolean exitWhenDone) {
+    public record Settings(
+            DeviceProfile device, GlApi api, String title, boolean exitWhenDone, Framing framing) {
         public Settings {
             Objects.requireNonNull(device, "device");
             Objects.requireNonNull(api, "api");
             Objects.requireNonNull(title, "title");
+            Objects.requireNonNull(framing, "framing");
+        }
+
+        /** Settings with the default {@link Framing#FACE}. */
+        public Settings(DeviceProfile device, GlApi api, String title, boolean exitWhenDone) {
+            this(device, api, title, exitWhenDone, Framing.FACE);
         }
     }
 
@@ -88,7 +96,6 @@ public final class EmulatorSession {
     // Render thread only.
     private EmulatorWindow window;
     private OffscreenRenderer renderer;
-    private Function<MorphMesh, float[]> framing;
     private boolean wireframe;
     private int triangles;
     private final BufferedImage[] images = new BufferedImage[3];
@@ -134,13 +141,11 @@ public final class EmulatorSession {
     }
 
     /**
-     * How the model's targets play the animation's roles (the user's {@code --roles} file) and the
-     * region each level is framed on (null, or a null result: the whole model). Call before {@link
-     * #run}.
+     * How the model's targets play the animation's roles (the user's {@code --roles} file). Call
+     * before {@link #run}. The camera frames each level as {@link Settings#framing()} says.
      */
-    public void bindWith(RoleMapping roles, Function<MorphMesh, float[]> framing) {
+    public void bindWith(RoleMapping roles) {
         scene.bindWith(roles);
-        this.framing = framing;
     }
 
     /** The host of the talking head (its lifecycle: P pauses through it). */
@@ -251,7 +256,7 @@ public final class EmulatorSession {
         loop = l;
         long t0 = System.nanoTime();
         hudAt = t0;
-        note("space replay  1-6 emotions\nW wire  H hud  P pause  Esc");
+        note("space replay  1-6 emotions\nW wire  L level  H hud  P pause  Esc");
         try {
             l.run(() -> !quit && !(settings.exitWhenDone() && head.isDone()));
         } finally {
@@ -293,16 +298,18 @@ public final class EmulatorSession {
         DeviceProfile d = settings.device();
         OffscreenRenderer next =
                 OffscreenRenderer.open(
-                        model, settings.api(), d.screenWidth(), d.screenHeight(), 0, fixedBlend);
+                        model,
+                        settings.api(),
+                        d.screenWidth(),
+                        d.screenHeight(),
+                        0,
+                        fixedBlend,
+                        settings.framing());
         if (renderer != null) {
             renderer.close();
         }
         renderer = next;
         renderer.setWireframe(wireframe);
-        float[] region = framing == null ? null : framing.apply(model);
-        if (region != null) {
-            renderer.frameOn(region);
-        }
         triangles = model.base().triangleCount();
     }
 

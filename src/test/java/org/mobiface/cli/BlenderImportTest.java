@@ -28,9 +28,7 @@ class BlenderImportTest {
         Files.copy(Path.of("examples/paper.xml"), dir.resolve("paper.xml"));
         CliProcess e = CliProcess.run(dir, "export", "paper.xml", "-o", "paper.glb", "-q");
         assertEquals(0, e.exitCode, e.stderr);
-        CliProcess t = CliProcess.run(dir, "timeline", "paper.xml", "-q");
-        assertEquals(0, t.exitCode, t.stderr);
-        JsonNode frames = JSON.readTree(t.stdout).get("frames");
+        JsonNode frames = GltfFile.defaultHeadTimeline(dir, "paper.xml").get("frames");
 
         // A closure (b of "been"), an open vowel, and a frame under joy; Blender keys the
         // animation at t x scene fps (24), so timeline frame k (t = k/30) is scene frame 0.8 k.
@@ -66,12 +64,12 @@ class BlenderImportTest {
         JsonNode objects = report.get("objects");
         assertEquals(1, objects.size(), objects.toString());
         JsonNode face = objects.get(0);
-        assertEquals(26, face.get("shapeKeys").size(), face.get("shapeKeys").toString());
+        assertEquals(30, face.get("shapeKeys").size(), face.get("shapeKeys").toString());
         assertTrue(face.get("action").asText().startsWith("paper"), face.get("action").asText());
         for (int k : keys) {
             JsonNode values = face.get("values").get(Double.toString(k * 0.8));
             JsonNode expected = frames.get(k).get("weights");
-            assertEquals(26, values.size(), "an fcurve per shape key");
+            assertEquals(30, values.size(), "an fcurve per shape key");
             values.fields()
                     .forEachRemaining(
                             v -> {

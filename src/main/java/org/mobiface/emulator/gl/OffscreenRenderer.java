@@ -21,6 +21,7 @@ import org.mobiface.core.mesh.FixedPointBlender;
 import org.mobiface.core.mesh.FloatBlender;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.render.FaceCamera;
+import org.mobiface.core.render.Framing;
 
 /**
  * Renders a face model without a window: a JOGL offscreen auto drawable (an FBO) on the real OpenGL
@@ -92,7 +93,22 @@ public final class OffscreenRenderer implements AutoCloseable {
             int height,
             double yawDegrees,
             boolean fixedPoint) {
-        FaceCamera camera = new FaceCamera(model.base().bounds(), yawDegrees);
+        return open(model, api, width, height, yawDegrees, fixedPoint, Framing.HEAD);
+    }
+
+    /**
+     * As above, with the camera framing the model as {@code framing} says (the CLI's {@code
+     * --framing}; {@link Framing#FACE} is what render, say, model sheet and bench use by default).
+     */
+    public static OffscreenRenderer open(
+            MorphMesh model,
+            GlApi api,
+            int width,
+            int height,
+            double yawDegrees,
+            boolean fixedPoint,
+            Framing framing) {
+        FaceCamera camera = FaceCamera.of(model, framing, yawDegrees);
         FaceRenderer r =
                 api == GlApi.ES2
                         ? new Es2Renderer(model, PoseBlends.floatBlend(model, fixedPoint), camera)
@@ -271,14 +287,6 @@ public final class OffscreenRenderer implements AutoCloseable {
     /** Sets the camera for the next frames. */
     public void setCamera(FaceCamera camera) {
         renderer.setCamera(camera);
-    }
-
-    /**
-     * Frames the next frames on a region of the model, frontally: {minX, minY, minZ, maxX, maxY,
-     * maxZ}, e.g. {@code HeadBounds.of(model)} for an avatar's head.
-     */
-    public void frameOn(float[] bounds) {
-        renderer.setCamera(new FaceCamera(bounds, 0));
     }
 
     /** Renders the pose into a new opaque ARGB image. */
