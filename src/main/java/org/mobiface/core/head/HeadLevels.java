@@ -60,23 +60,6 @@ public final class HeadLevels {
     static final double LIP_TOOTH_RADIUS = 0.006;
 
     /**
-     * Feature points that only placed the sculpt and that nothing measures on a level: the chin
-     * (2.1, 2.10), the brows (4.1–4.6), the cheeks (5.1–5.4), the nose (9.1–9.3), the eye corners
-     * (3.7–3.14), the tongue (6.1, 6.2) and the lower incisors (9.11). They are not locked ({@link
-     * MorphAwareSimplifier.Options.Builder#looseFeaturePoints}): each stays a vertex at its place
-     * that moves with the targets, and the surface around it may be simplified. Locked, they held
-     * 34 vertices of the face at every level, and at 137 triangles only the cranium was left to
-     * collapse (20.5 % worst-pose error; 9.2 % loose). The lips (2.2–2.9, 8.x), lids and pupils
-     * (3.1–3.6), upper incisors (9.10) and nose bridge (9.15) stay locked: the mouth and lid
-     * metrics and the FAPU are measured on them.
-     */
-    static final String[] LOOSE_FEATURE_POINTS = {
-        "2.1", "2.10", "3.7", "3.8", "3.9", "3.10", "3.11", "3.12", "3.13", "3.14", "4.1", "4.2",
-        "4.3", "4.4", "4.5", "4.6", "5.1", "5.2", "5.3", "5.4", "6.1", "6.2", "9.1", "9.2", "9.3",
-        "9.11"
-    };
-
-    /**
      * How far a target must lower the chin (feature point 2.1, model units: 3 mm) to count as
      * opening the jaw for {@link #lipOverTeeth}.
      */
@@ -271,7 +254,6 @@ public final class HeadLevels {
                         .dropParts(drop.toArray(new String[0]))
                         .partWeight(EYES, EYE_WEIGHT)
                         .lockedVertices(drop.contains(TEETH) ? new int[0] : lipLocks)
-                        .looseFeaturePoints(LOOSE_FEATURE_POINTS)
                         .build());
     }
 

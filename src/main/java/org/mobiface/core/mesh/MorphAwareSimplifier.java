@@ -99,7 +99,6 @@ public final class MorphAwareSimplifier {
         private final double contactTolerance;
         private final boolean dropDegenerateTriangles;
         private final String[] dropParts;
-        private final String[] looseFeaturePoints;
         private final String[] weightedParts;
         private final double[] partWeights;
 
@@ -111,7 +110,6 @@ public final class MorphAwareSimplifier {
             this.contactTolerance = b.contactTolerance;
             this.dropDegenerateTriangles = b.dropDegenerateTriangles;
             this.dropParts = b.dropParts.clone();
-            this.looseFeaturePoints = b.looseFeaturePoints.clone();
             this.weightedParts = b.weightedParts.toArray(new String[0]);
             this.partWeights = new double[weightedParts.length];
             for (int i = 0; i < partWeights.length; i++) {
@@ -159,20 +157,6 @@ public final class MorphAwareSimplifier {
             return dropDegenerateTriangles;
         }
 
-        /** Ids of the feature points not locked (a copy). */
-        public String[] looseFeaturePoints() {
-            return looseFeaturePoints.clone();
-        }
-
-        boolean locksFeaturePoint(String id) {
-            for (String loose : looseFeaturePoints) {
-                if (loose.equals(id)) {
-                    return false;
-                }
-            }
-            return true;
-        }
-
         /** Names of parts left out of the result (a copy). */
         public String[] dropParts() {
             return dropParts.clone();
@@ -187,7 +171,6 @@ public final class MorphAwareSimplifier {
             private double contactTolerance = 1e-4;
             private boolean dropDegenerateTriangles;
             private String[] dropParts = new String[0];
-            private String[] looseFeaturePoints = new String[0];
             private final List<String> weightedParts = new ArrayList<>();
             private final List<Double> partWeights = new ArrayList<>();
 
@@ -273,18 +256,6 @@ public final class MorphAwareSimplifier {
              */
             public Builder dropParts(String... names) {
                 this.dropParts = names.clone();
-                return this;
-            }
-
-            /**
-             * Feature points not locked (none by default): the surface may be simplified through
-             * them, and each stays in the result as a vertex of its own, at its position and with
-             * its deltas, so it still moves with the targets exactly, like a feature point of a
-             * dropped part. For points that only placed the sculpt (cheeks, brows, chin) and that
-             * nothing measures on the level. Unknown ids are ignored.
-             */
-            public Builder looseFeaturePoints(String... ids) {
-                this.looseFeaturePoints = ids.clone();
                 return this;
             }
 
@@ -1463,9 +1434,7 @@ public final class MorphAwareSimplifier {
                 lock[rep[v]] |= LOCK_USER;
             }
             for (FeaturePoint fp : input.featurePoints().values()) {
-                if (options.locksFeaturePoint(fp.id())) {
-                    lock[rep[fp.vertex()]] |= LOCK_FEATURE_POINT;
-                }
+                lock[rep[fp.vertex()]] |= LOCK_FEATURE_POINT;
             }
             for (int u = 0; u < nv; u++) {
                 if (rep[u] != u || vertexTriCount[u] == 0) {
