@@ -1,0 +1,44 @@
+package org.mobiface.bench;
+
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.util.Arrays;
+import java.util.Locale;
+import org.mobiface.core.head.DefaultHead;
+import org.mobiface.core.head.HeadLevels;
+import org.mobiface.core.mesh.MorphMesh;
+
+/**
+ * The default head's master to one level, morph-aware ({@link HeadLevels#simplify}), timed in
+ * thread CPU time rather than wall time, so that other jobs on a shared machine count less: runs it
+ * {@code runs} times and prints the median of the second half (after the JIT has warmed up). Run it
+ * with two class paths back to back (an older build's classes first for "before"), as BENCHMARKS.md
+ * does.
+ *
+ * <p>Usage (test scope): {@code SimplifyCpuTime [triangles] [runs]} (default 922, 12).
+ */
+public final class SimplifyCpuTime {
+    private SimplifyCpuTime() {}
+
+    public static void main(String[] args) {
+        int triangles = args.length > 0 ? Integer.parseInt(args[0]) : 922;
+        int runs = args.length > 1 ? Integer.parseInt(args[1]) : 12;
+        MorphMesh master = DefaultHead.generate();
+        ThreadMXBean mx = ManagementFactory.getThreadMXBean();
+        double[] ms = new double[runs];
+        for (int i = 0; i < runs; i++) {
+            long t = mx.getCurrentThreadCpuTime();
+            HeadLevels.simplify(master, triangles, true);
+            ms[i] = (mx.getCurrentThreadCpuTime() - t) / 1e6;
+        }
+        double[] warm = Arrays.copyOfRange(ms, runs / 2, runs);
+        Arrays.sort(warm);
+        System.out.printf(
+                Locale.ROOT,
+                "master (%d targets) -> %d: median %.1f ms CPU of the last %d runs%n",
+                master.targets().size(),
+                triangles,
+                warm[warm.length / 2],
+                warm.length);
+    }
+}
