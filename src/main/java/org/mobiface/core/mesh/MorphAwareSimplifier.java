@@ -781,8 +781,7 @@ public final class MorphAwareSimplifier {
                     int last = heap[--size];
                     slot[u] = -1;
                     if (i < size) {
-                        heap[i] = last;
-                        slot[last] = i;
+                        put(i, last);
                         siftDown(siftUp(i));
                     }
                 }
@@ -790,8 +789,7 @@ public final class MorphAwareSimplifier {
             }
             if (i < 0) {
                 i = size++;
-                heap[i] = u;
-                slot[u] = i;
+                put(i, u);
             }
             siftDown(siftUp(i));
         }
@@ -803,13 +801,16 @@ public final class MorphAwareSimplifier {
                 if (!less(u, heap[parent])) {
                     break;
                 }
-                heap[i] = heap[parent];
-                slot[heap[i]] = i;
+                put(i, heap[parent]);
                 i = parent;
             }
+            put(i, u);
+            return i;
+        }
+
+        private void put(int i, int u) {
             heap[i] = u;
             slot[u] = i;
-            return i;
         }
 
         private void siftDown(int i) {
@@ -825,12 +826,10 @@ public final class MorphAwareSimplifier {
                 if (!less(heap[child], u)) {
                     break;
                 }
-                heap[i] = heap[child];
-                slot[heap[i]] = i;
+                put(i, heap[child]);
                 i = child;
             }
-            heap[i] = u;
-            slot[u] = i;
+            put(i, u);
         }
 
         private boolean less(int a, int b) {
