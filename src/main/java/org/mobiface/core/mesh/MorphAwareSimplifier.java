@@ -373,11 +373,21 @@ public final class MorphAwareSimplifier {
                     "input has " + base.triangleCount() + " triangles, at or below the target");
         }
         Run run = new Run(mesh, options);
-        run.loadPoses();
+        run.pos = Run.loadPoses(mesh.base(), mesh.targets());
         run.buildAdjacency();
         run.weldTexturePoles();
-        run.sumInputNormals();
-        run.findContacts();
+        float[][] normals =
+                Run.sumInputNormals(
+                        run.pos, run.tri, run.triAlive, run.rep, mesh.base(), mesh.targets());
+        run.inputNormal = normals[0];
+        run.storedNormal = normals[1];
+        run.partner =
+                Run.findContacts(
+                        run.pos,
+                        run.poses,
+                        run.livePositionVertices(),
+                        options.contactTolerance * run.diag,
+                        run.lock);
         run.classifyVertices();
         run.computePoseQuadrics();
         run.rankEdgeCollapses();
@@ -665,111 +675,169 @@ public final class MorphAwareSimplifier {
         }
     }
 
-    /** A binary min-heap of collapse candidates on primitive arrays, ordered by (cost, u, v). */
+    /**
+     * The collapse candidates: each position vertex's allowed collapses sorted by (cost, v), and a
+     * binary min-heap of the vertices keyed on (cost, u) of their cheapest remaining one. Its top
+     * is the minimum over every candidate in (cost, u, v) order, the order a heap of all candidates
+     * would pop them in, without the stale entries that heap would keep: re-ranking a vertex
+     * replaces its list ({@link #set}).
+     */
     private static final class CollapseQueue {
-        private double[] cost = new double[1024];
-        private int[] from = new int[1024];
-        private int[] to = new int[1024];
-        private int[] version = new int[1024];
+        private final int[][] to;
+        private final double[][] cost;
+        private final int[] count;
+        private final int[] head;
+        private final int[] heap;
+        private final int[] slot; // index in heap, -1 when absent
+        private final int[] stamp; // the collapse count when the list was set
         private int size;
+
+        CollapseQueue(int vertices) {
+            to = new int[vertices][];
+            cost = new double[vertices][];
+            count = new int[vertices];
+            head = new int[vertices];
+            heap = new int[vertices];
+            slot = new int[vertices];
+            Arrays.fill(slot, -1);
+            stamp = new int[vertices];
+        }
+
+        /**
+         * The cost u's list gave the collapse into v, or NaN when the list lacks it or was set
+         * before {@code since} (a collapse count).
+         */
+        double listed(int u, int v, int since) {
+            if (stamp[u] < since) {
+                return Double.NaN;
+            }
+            for (int i = 0; i < count[u]; i++) {
+                if (to[u][i] == v) {
+                    return cost[u][i];
+                }
+            }
+            return Double.NaN;
+        }
 
         boolean isEmpty() {
             return size == 0;
         }
 
-        void push(double c, int u, int v, int ver) {
-            if (size == cost.length) {
-                int m = size * 2;
-                cost = Arrays.copyOf(cost, m);
-                from = Arrays.copyOf(from, m);
-                to = Arrays.copyOf(to, m);
-                version = Arrays.copyOf(version, m);
+        /**
+         * Replaces u's candidates by the first n of (vs, cs), in any order, at collapse count s.
+         */
+        void set(int u, int[] vs, double[] cs, int n, int s) {
+            stamp[u] = s;
+            if (to[u] == null || to[u].length < n) {
+                to[u] = new int[Math.max(n, 8)];
+                cost[u] = new double[Math.max(n, 8)];
             }
-            int i = size++;
-            while (i > 0) {
-                int parent = (i - 1) >>> 1;
-                if (!less(c, u, v, parent)) {
-                    break;
+            int[] t = to[u];
+            double[] c = cost[u];
+            for (int i = 0; i < n; i++) {
+                // insertion by (cost, v): the lists are a ring long
+                double ci = cs[i];
+                int vi = vs[i];
+                int j = i;
+                while (j > 0 && (c[j - 1] > ci || (c[j - 1] == ci && t[j - 1] > vi))) {
+                    t[j] = t[j - 1];
+                    c[j] = c[j - 1];
+                    j--;
                 }
-                move(parent, i);
-                i = parent;
+                t[j] = vi;
+                c[j] = ci;
             }
-            cost[i] = c;
-            from[i] = u;
-            to[i] = v;
-            version[i] = ver;
-        }
-
-        private boolean less(double c, int u, int v, int j) {
-            if (c != cost[j]) {
-                return c < cost[j];
-            }
-            if (u != from[j]) {
-                return u < from[j];
-            }
-            return v < to[j];
-        }
-
-        private void move(int src, int dst) {
-            cost[dst] = cost[src];
-            from[dst] = from[src];
-            to[dst] = to[src];
-            version[dst] = version[src];
-        }
-
-        double topCost() {
-            return cost[0];
+            count[u] = n;
+            head[u] = 0;
+            update(u);
         }
 
         int topFrom() {
-            return from[0];
+            return heap[0];
         }
 
         int topTo() {
-            return to[0];
+            int u = heap[0];
+            return to[u][head[u]];
         }
 
-        int topVersion() {
-            return version[0];
+        double topCost() {
+            int u = heap[0];
+            return cost[u][head[u]];
         }
 
-        void pop() {
-            size--;
-            if (size == 0) {
+        /** Consumes the top candidate; its vertex's next one takes its place. */
+        void advance() {
+            int u = heap[0];
+            head[u]++;
+            update(u);
+        }
+
+        /** Puts u where its current cheapest candidate belongs, or out when it has none. */
+        private void update(int u) {
+            int i = slot[u];
+            if (head[u] >= count[u]) {
+                if (i >= 0) {
+                    int last = heap[--size];
+                    slot[u] = -1;
+                    if (i < size) {
+                        put(i, last);
+                        siftDown(siftUp(i));
+                    }
+                }
                 return;
             }
-            double c = cost[size];
-            int u = from[size], v = to[size], ver = version[size];
-            int i = 0;
+            if (i < 0) {
+                i = size++;
+                put(i, u);
+            }
+            siftDown(siftUp(i));
+        }
+
+        private int siftUp(int i) {
+            int u = heap[i];
+            while (i > 0) {
+                int parent = (i - 1) >>> 1;
+                if (!less(u, heap[parent])) {
+                    break;
+                }
+                put(i, heap[parent]);
+                i = parent;
+            }
+            put(i, u);
+            return i;
+        }
+
+        private void put(int i, int u) {
+            heap[i] = u;
+            slot[u] = i;
+        }
+
+        private void siftDown(int i) {
+            int u = heap[i];
             while (true) {
                 int child = 2 * i + 1;
                 if (child >= size) {
                     break;
                 }
-                if (child + 1 < size
-                        && less(cost[child + 1], from[child + 1], to[child + 1], child)) {
+                if (child + 1 < size && less(heap[child + 1], heap[child])) {
                     child++;
                 }
-                if (!lessIdx(child, c, u, v)) {
+                if (!less(heap[child], u)) {
                     break;
                 }
-                move(child, i);
+                put(i, heap[child]);
                 i = child;
             }
-            cost[i] = c;
-            from[i] = u;
-            to[i] = v;
-            version[i] = ver;
+            put(i, u);
         }
 
-        private boolean lessIdx(int j, double c, int u, int v) {
-            if (cost[j] != c) {
-                return cost[j] < c;
+        private boolean less(int a, int b) {
+            double ca = cost[a][head[a]], cb = cost[b][head[b]];
+            if (ca != cb) {
+                return ca < cb;
             }
-            if (from[j] != u) {
-                return from[j] < u;
-            }
-            return to[j] < v;
+            return a < b;
         }
     }
 
@@ -782,9 +850,9 @@ public final class MorphAwareSimplifier {
         final int poses; // neutral + targets
         final int errorPoses; // poses counted in the error (1 when target-blind)
         final double diag;
-        double[] pos; // (pose * nv + vertex) * 3
-        float[] inputNormal; // (pose * nv + rep) * 3: summed input triangle normals per pose
-        float[] storedNormal; // (pose * nv + vertex) * 3: the input's normals, 0 where inverted
+        double[] pos; // (vertex * poses + pose) * 3: a vertex's poses side by side
+        float[] inputNormal; // (rep * poses + pose) * 3: summed input triangle normals per pose
+        float[] storedNormal; // (vertex * poses + pose) * 3: the input's normals, 0 where inverted
         int nt;
         int[] tri; // current vertex index per corner
         int[] triPart;
@@ -802,11 +870,15 @@ public final class MorphAwareSimplifier {
         boolean[] removed;
         int[] lock;
         int[] partner;
-        int[] version;
         int nonManifoldEdges;
-        double[] quadric; // ((pose * nv) + rep) * 10
+        double[] quadric; // (rep * errorPoses + pose) * 10: a vertex's quadrics side by side
+        double[] selfCost; // (rep * errorPoses + pose): Q_rep(x_rep), while selfCostValid[rep]
+        boolean[] selfCostValid;
+        int[] quadricChanged; // by rep: the collapse count after the last collapse into it
         double[] vertexArea; // by rep, neutral, for error normalisation
-        final CollapseQueue queue = new CollapseQueue();
+        final CollapseQueue queue;
+        int[] candidateTo = new int[16]; // pushCandidates' scratch
+        double[] candidateCost = new double[16];
         double largestError;
         int collapses;
         String note;
@@ -835,17 +907,23 @@ public final class MorphAwareSimplifier {
             this.errorPoses = options.morphAware ? poses : 1;
             this.diag = Math.max(base.boundsDiagonal(), 1e-30);
             this.tolerance = (int) Math.floor(options.targetTriangles * 0.01);
+            this.queue = new CollapseQueue(nv);
         }
 
-        /** Dense positions of every pose, summed in float as a blender does (base + delta). */
-        void loadPoses() {
+        /**
+         * Dense positions of every pose, summed in float as a blender does (base + delta): {@code
+         * (vertex * poses + pose) * 3}, pose 0 the neutral, pose t + 1 target t.
+         */
+        static double[] loadPoses(Mesh base, List<MorphTarget> targets) {
             float[] p = base.positionsView();
-            pos = new double[poses * nv * 3];
+            int nv = base.vertexCount(), poses = 1 + targets.size();
+            double[] pos = new double[poses * nv * 3];
             float[] scratch = p.clone();
-            for (int i = 0; i < p.length; i++) {
-                pos[i] = p[i];
+            for (int i = 0; i < nv; i++) {
+                for (int k = 0; k < 3; k++) {
+                    pos[i * poses * 3 + k] = p[i * 3 + k];
+                }
             }
-            List<MorphTarget> targets = input.targets();
             for (int t = 0; t < targets.size(); t++) {
                 MorphTarget target = targets.get(t);
                 int[] tv = target.verticesView();
@@ -855,9 +933,10 @@ public final class MorphAwareSimplifier {
                         scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k] + d[i * 3 + k];
                     }
                 }
-                int off = (t + 1) * nv * 3;
-                for (int i = 0; i < p.length; i++) {
-                    pos[off + i] = scratch[i];
+                for (int i = 0; i < nv; i++) {
+                    for (int k = 0; k < 3; k++) {
+                        pos[(i * poses + t + 1) * 3 + k] = scratch[i * 3 + k];
+                    }
                 }
                 for (int i = 0; i < tv.length; i++) {
                     for (int k = 0; k < 3; k++) {
@@ -865,6 +944,7 @@ public final class MorphAwareSimplifier {
                     }
                 }
             }
+            return pos;
         }
 
         /**
@@ -876,14 +956,13 @@ public final class MorphAwareSimplifier {
             for (int i = 0; i < nv; i++) {
                 order[i] = i;
             }
-            final int stride = nv * 3;
             Arrays.sort(
                     order,
                     (a, b) -> {
                         for (int p = 0; p < poses; p++) {
                             for (int k = 0; k < 3; k++) {
-                                double x = pos[p * stride + a * 3 + k];
-                                double y = pos[p * stride + b * 3 + k];
+                                double x = pos[(a * poses + p) * 3 + k];
+                                double y = pos[(b * poses + p) * 3 + k];
                                 if (x < y) {
                                     return -1;
                                 }
@@ -962,16 +1041,12 @@ public final class MorphAwareSimplifier {
             }
             removed = new boolean[nv];
             lock = new int[nv];
-            partner = new int[nv];
-            Arrays.fill(partner, -1);
-            version = new int[nv];
         }
 
         private boolean samePosition(int a, int b) {
-            int stride = nv * 3;
             for (int p = 0; p < poses; p++) {
                 for (int k = 0; k < 3; k++) {
-                    if (pos[p * stride + a * 3 + k] != pos[p * stride + b * 3 + k]) {
+                    if (pos[(a * poses + p) * 3 + k] != pos[(b * poses + p) * 3 + k]) {
                         return false;
                     }
                 }
@@ -1099,19 +1174,34 @@ public final class MorphAwareSimplifier {
         /**
          * Per pose, each position vertex's sum of the area-weighted normals of its input triangles:
          * the input surface's orientation there, from its positions and winding (not from its
-         * stored normals, which a file may lack or have inverted).
+         * stored normals, which a file may lack or have inverted); and the stored normals of every
+         * pose where they agree with it (0 where they do not).
+         *
+         * @param pos every pose's positions ({@link #loadPoses})
+         * @param tri the input triangles' vertex indices
+         * @param triAlive which of them count
+         * @param rep each vertex index's position vertex
+         * @return {summed by (rep * poses + pose) * 3, stored by (vertex * poses + pose) * 3}
          */
-        void sumInputNormals() {
-            inputNormal = new float[poses * nv * 3];
+        static float[][] sumInputNormals(
+                double[] pos,
+                int[] tri,
+                boolean[] triAlive,
+                int[] rep,
+                Mesh base,
+                List<MorphTarget> targets) {
+            int nv = base.vertexCount(), poses = 1 + targets.size(), nt = triAlive.length;
+            float[] inputNormal = new float[poses * nv * 3];
             double[] n = new double[3];
             for (int t = 0; t < nt; t++) {
                 if (!triAlive[t]) {
                     continue;
                 }
                 for (int p = 0; p < poses; p++) {
-                    double len = normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
+                    double len =
+                            normal(pos, poses, p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
                     for (int c = 0; c < 3; c++) {
-                        int o = (p * nv + rep[tri[3 * t + c]]) * 3;
+                        int o = (rep[tri[3 * t + c]] * poses + p) * 3;
                         for (int k = 0; k < 3; k++) {
                             inputNormal[o + k] += (float) (n[k] * len);
                         }
@@ -1121,24 +1211,24 @@ public final class MorphAwareSimplifier {
             // The stored normals, per pose, where they agree with the winding (a file's normals
             // may be missing or inverted: those vertices are judged by the winding alone).
             float[] n0 = base.normalsView();
-            storedNormal = new float[poses * nv * 3];
-            for (int p = 0; p < poses; p++) {
-                System.arraycopy(n0, 0, storedNormal, p * nv * 3, n0.length);
+            float[] storedNormal = new float[poses * nv * 3];
+            for (int i = 0; i < nv; i++) {
+                for (int p = 0; p < poses; p++) {
+                    System.arraycopy(n0, i * 3, storedNormal, (i * poses + p) * 3, 3);
+                }
             }
-            List<MorphTarget> targets = input.targets();
             for (int t = 0; t < targets.size(); t++) {
                 int[] tv = targets.get(t).verticesView();
                 float[] nd = targets.get(t).normalDeltasView();
-                int off = (t + 1) * nv * 3;
                 for (int i = 0; i < tv.length; i++) {
                     for (int k = 0; k < 3; k++) {
-                        storedNormal[off + tv[i] * 3 + k] += nd[i * 3 + k];
+                        storedNormal[(tv[i] * poses + t + 1) * 3 + k] += nd[i * 3 + k];
                     }
                 }
             }
             for (int p = 0; p < poses; p++) {
                 for (int i = 0; i < nv; i++) {
-                    int o = (p * nv + i) * 3, g = (p * nv + rep[i]) * 3;
+                    int o = (i * poses + p) * 3, g = (rep[i] * poses + p) * 3;
                     double dot = 0;
                     for (int k = 0; k < 3; k++) {
                         dot += storedNormal[o + k] * inputNormal[g + k];
@@ -1148,34 +1238,51 @@ public final class MorphAwareSimplifier {
                     }
                 }
             }
+            return new float[][] {inputNormal, storedNormal};
+        }
+
+        /** The position vertices with live triangles, ascending. */
+        int[] livePositionVertices() {
+            int n = 0;
+            for (int i = 0; i < nv; i++) {
+                if (rep[i] == i && vertexTriCount[i] > 0) {
+                    n++;
+                }
+            }
+            int[] list = new int[n];
+            n = 0;
+            for (int i = 0; i < nv; i++) {
+                if (rep[i] == i && vertexTriCount[i] > 0) {
+                    list[n++] = i;
+                }
+            }
+            return list;
         }
 
         /**
          * Finds vertex pairs that meet in some pose but are distinct position vertices (closures).
          * A sweep along a skewed axis per pose; pairs with more than one partner are locked.
+         *
+         * @param pos every pose's positions, as {@link #loadPoses} makes them
+         * @param list the position vertices to pair (ascending)
+         * @param tol the contact distance, model units (0 or less: no contacts)
+         * @param lock per vertex index, read and written: {@code LOCK_CONTACT} is or-ed into the
+         *     vertices of a contact group
+         * @return each vertex's partner, -1 for none
          */
-        void findContacts() {
-            double tol = options.contactTolerance * diag;
+        static int[] findContacts(double[] pos, int poses, int[] list, double tol, int[] lock) {
+            int nv = lock.length;
+            int[] partner = new int[nv];
+            Arrays.fill(partner, -1);
             if (tol <= 0) {
-                return;
+                return partner;
             }
-            int reps = 0;
-            for (int i = 0; i < nv; i++) {
-                if (rep[i] == i && vertexTriCount[i] > 0) {
-                    reps++;
-                }
-            }
-            int[] list = new int[reps];
-            reps = 0;
-            for (int i = 0; i < nv; i++) {
-                if (rep[i] == i && vertexTriCount[i] > 0) {
-                    list[reps++] = i;
-                }
-            }
+            int reps = list.length;
             long[] pairs = new long[16];
             int pairCount = 0;
             double[] key = new double[reps];
-            Integer[] order = new Integer[reps];
+            int[] order = new int[reps];
+            int[] sortScratch = new int[reps];
             double tol2 = tol * tol;
             // Pairs recorded per vertex, capped: a pose that squeezes many vertices onto one point
             // would otherwise cost k² pairs; a vertex at the cap has several partners anyway.
@@ -1184,21 +1291,13 @@ public final class MorphAwareSimplifier {
             int[] known = new int[nv * cap];
             boolean[] overflow = new boolean[nv];
             for (int p = 0; p < poses; p++) {
-                int off = p * nv * 3;
                 for (int k = 0; k < reps; k++) {
                     int v = list[k];
-                    key[k] =
-                            pos[off + v * 3]
-                                    + 0.71 * pos[off + v * 3 + 1]
-                                    + 0.37 * pos[off + v * 3 + 2];
+                    int o = (v * poses + p) * 3;
+                    key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
                     order[k] = k;
                 }
-                Arrays.sort(
-                        order,
-                        (a, b) -> {
-                            int c = Double.compare(key[a], key[b]);
-                            return c != 0 ? c : Integer.compare(a, b);
-                        });
+                sortByKey(order, sortScratch, key, 0, reps);
                 double reach = tol * 2.08;
                 for (int a = 0; a < reps; a++) {
                     int ia = order[a];
@@ -1207,9 +1306,10 @@ public final class MorphAwareSimplifier {
                             b < reps && key[order[b]] - key[ia] <= reach && !overflow[va];
                             b++) {
                         int vb = list[order[b]];
-                        double dx = pos[off + va * 3] - pos[off + vb * 3];
-                        double dy = pos[off + va * 3 + 1] - pos[off + vb * 3 + 1];
-                        double dz = pos[off + va * 3 + 2] - pos[off + vb * 3 + 2];
+                        int oa = (va * poses + p) * 3, ob = (vb * poses + p) * 3;
+                        double dx = pos[oa] - pos[ob];
+                        double dy = pos[oa + 1] - pos[ob + 1];
+                        double dz = pos[oa + 2] - pos[ob + 2];
                         if (dx * dx + dy * dy + dz * dz <= tol2) {
                             if (isKnown(known, recorded, va, vb, cap)) {
                                 continue;
@@ -1269,6 +1369,43 @@ public final class MorphAwareSimplifier {
                         changed = true;
                     }
                 }
+            }
+            return partner;
+        }
+
+        /**
+         * Sorts order[from, to) by (key, index) as {@code Double.compare} orders keys: a stable
+         * merge sort on primitives (the entries start in index order, so ties stay by index).
+         */
+        private static void sortByKey(int[] order, int[] scratch, double[] key, int from, int to) {
+            if (to - from < 16) {
+                for (int i = from + 1; i < to; i++) {
+                    int x = order[i];
+                    int j = i;
+                    while (j > from && Double.compare(key[order[j - 1]], key[x]) > 0) {
+                        order[j] = order[j - 1];
+                        j--;
+                    }
+                    order[j] = x;
+                }
+                return;
+            }
+            int mid = (from + to) >>> 1;
+            sortByKey(order, scratch, key, from, mid);
+            sortByKey(order, scratch, key, mid, to);
+            System.arraycopy(order, from, scratch, from, to - from);
+            int i = from, j = mid, k = from;
+            while (i < mid && j < to) {
+                order[k++] =
+                        Double.compare(key[scratch[j]], key[scratch[i]]) < 0
+                                ? scratch[j++]
+                                : scratch[i++];
+            }
+            while (i < mid) {
+                order[k++] = scratch[i++];
+            }
+            while (j < to) {
+                order[k++] = scratch[j++];
             }
         }
 
@@ -1401,6 +1538,9 @@ public final class MorphAwareSimplifier {
          */
         void computePoseQuadrics() {
             quadric = new double[errorPoses * nv * 10];
+            selfCost = new double[errorPoses * nv];
+            selfCostValid = new boolean[nv];
+            quadricChanged = new int[nv];
             vertexArea = new double[nv];
             double[] n = new double[3];
             double[] partWeight = new double[base.parts().size()];
@@ -1488,7 +1628,7 @@ public final class MorphAwareSimplifier {
                 }
                 double w = REGULARIZATION * vertexArea[u];
                 double x = px(0, u), y = py(0, u), z = pz(0, u);
-                int q = u * 10;
+                int q = u * errorPoses * 10;
                 quadric[q] += w;
                 quadric[q + 1] += w;
                 quadric[q + 2] += w;
@@ -1500,7 +1640,7 @@ public final class MorphAwareSimplifier {
         }
 
         private void addPlane(int p, int r, double a, double b, double c, double d, double w) {
-            int q = (p * nv + r) * 10;
+            int q = (r * errorPoses + p) * 10;
             quadric[q] += w * a * a;
             quadric[q + 1] += w * b * b;
             quadric[q + 2] += w * c * c;
@@ -1513,49 +1653,69 @@ public final class MorphAwareSimplifier {
             quadric[q + 9] += w * d * d;
         }
 
-        /** (Q_u + Q_v)(x_v) summed over the error poses: the Garland-Heckbert collapse cost. */
+        /**
+         * (Q_u + Q_v)(x_v) summed over the error poses: the Garland-Heckbert collapse cost.
+         * Q_v(x_v) depends on v alone and is kept per pose until v's quadric changes ({@link
+         * #apply}).
+         */
         private double collapseCost(int u, int v) {
+            if (!selfCostValid[v]) {
+                for (int p = 0; p < errorPoses; p++) {
+                    int q = (v * errorPoses + p) * 10, o = (v * poses + p) * 3;
+                    selfCost[v * errorPoses + p] = quadricAt(q, pos[o], pos[o + 1], pos[o + 2]);
+                }
+                selfCostValid[v] = true;
+            }
             double sum = 0;
             for (int p = 0; p < errorPoses; p++) {
-                int qu = (p * nv + u) * 10, qv = (p * nv + v) * 10;
-                double x = px(p, v), y = py(p, v), z = pz(p, v);
+                int o = (v * poses + p) * 3;
                 double e = 0;
-                for (int s = 0; s < 2; s++) {
-                    int q = s == 0 ? qu : qv;
-                    e +=
-                            quadric[q] * x * x
-                                    + quadric[q + 1] * y * y
-                                    + quadric[q + 2] * z * z
-                                    + 2
-                                            * (quadric[q + 3] * x * y
-                                                    + quadric[q + 4] * x * z
-                                                    + quadric[q + 5] * y * z
-                                                    + quadric[q + 6] * x
-                                                    + quadric[q + 7] * y
-                                                    + quadric[q + 8] * z)
-                                    + quadric[q + 9];
-                }
+                e += quadricAt((u * errorPoses + p) * 10, pos[o], pos[o + 1], pos[o + 2]);
+                e += selfCost[v * errorPoses + p];
                 sum += Math.max(e, 0);
             }
             return sum;
         }
 
+        /** The quadric at {@code q} evaluated at (x, y, z). */
+        private double quadricAt(int q, double x, double y, double z) {
+            return quadric[q] * x * x
+                    + quadric[q + 1] * y * y
+                    + quadric[q + 2] * z * z
+                    + 2
+                            * (quadric[q + 3] * x * y
+                                    + quadric[q + 4] * x * z
+                                    + quadric[q + 5] * y * z
+                                    + quadric[q + 6] * x
+                                    + quadric[q + 7] * y
+                                    + quadric[q + 8] * z)
+                    + quadric[q + 9];
+        }
+
         private double px(int p, int i) {
-            return pos[(p * nv + i) * 3];
+            return pos[(i * poses + p) * 3];
         }
 
         private double py(int p, int i) {
-            return pos[(p * nv + i) * 3 + 1];
+            return pos[(i * poses + p) * 3 + 1];
         }
 
         private double pz(int p, int i) {
-            return pos[(p * nv + i) * 3 + 2];
+            return pos[(i * poses + p) * 3 + 2];
         }
 
         /** Writes the unit normal of (a, b, c) in pose p into n and returns |cross|, or 0. */
         private double normal(int p, int a, int b, int c, double[] n) {
-            double ux = px(p, b) - px(p, a), uy = py(p, b) - py(p, a), uz = pz(p, b) - pz(p, a);
-            double vx = px(p, c) - px(p, a), vy = py(p, c) - py(p, a), vz = pz(p, c) - pz(p, a);
+            return normal(pos, poses, p, a, b, c, n);
+        }
+
+        private static double normal(
+                double[] pos, int poses, int p, int a, int b, int c, double[] n) {
+            int ia = (a * poses + p) * 3, ib = (b * poses + p) * 3, ic = (c * poses + p) * 3;
+            double ux = pos[ib] - pos[ia], uy = pos[ib + 1] - pos[ia + 1];
+            double uz = pos[ib + 2] - pos[ia + 2];
+            double vx = pos[ic] - pos[ia], vy = pos[ic + 1] - pos[ia + 1];
+            double vz = pos[ic + 2] - pos[ia + 2];
             double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
             double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
             if (len == 0) {
@@ -1583,46 +1743,61 @@ public final class MorphAwareSimplifier {
          * following (the cost counts both).
          */
         private void pushCandidates(int u) {
-            if (removed[u] || lock[u] != 0) {
-                return;
-            }
-            ring(u, ringU);
-            if (ringU.features != 0 && ringU.features != 2) {
-                return;
-            }
-            int ver = version[u];
-            for (int k = 0; k < ringU.size; k++) {
-                if (ringU.features == 2 && !ringU.feature[k]) {
-                    continue;
-                }
-                int v = ringU.vertex[k];
-                double cost = collapseCost(u, v);
-                int pu = partner[u];
-                if (pu >= 0) {
-                    int pv = partner[v];
-                    if (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv]) {
-                        continue;
+            int n = 0;
+            if (!removed[u] && lock[u] == 0) {
+                ring(u, ringU);
+                if (ringU.features == 0 || ringU.features == 2) {
+                    for (int k = 0; k < ringU.size; k++) {
+                        if (ringU.features == 2 && !ringU.feature[k]) {
+                            continue;
+                        }
+                        int v = ringU.vertex[k];
+                        int pu = partner[u], pv = pu >= 0 ? partner[v] : -1;
+                        if (pu >= 0
+                                && (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv])) {
+                            continue;
+                        }
+                        // The cost depends on the quadrics of u, v and their partners alone: u's
+                        // previous list still has it when none of them changed since.
+                        int since =
+                                Math.max(
+                                        Math.max(quadricChanged[u], quadricChanged[v]),
+                                        pu >= 0
+                                                ? Math.max(quadricChanged[pu], quadricChanged[pv])
+                                                : 0);
+                        double cost = queue.listed(u, v, since);
+                        if (Double.isNaN(cost)) {
+                            cost = collapseCost(u, v);
+                            if (pu >= 0) {
+                                cost += collapseCost(pu, pv);
+                            }
+                        }
+                        if (n == candidateTo.length) {
+                            candidateTo = Arrays.copyOf(candidateTo, 2 * n);
+                            candidateCost = Arrays.copyOf(candidateCost, 2 * n);
+                        }
+                        candidateTo[n] = v;
+                        candidateCost[n++] = cost;
                     }
-                    cost += collapseCost(pu, pv);
                 }
-                queue.push(cost, u, v, ver);
             }
+            queue.set(u, candidateTo, candidateCost, n, collapses);
         }
 
         /**
-         * Pops collapses cheapest first and applies the valid ones until the budget is met. An
-         * entry is stale when its vertex's version moved on (its neighbourhood or quadric changed);
-         * the vertex was re-pushed then. Collapses that would undershoot the budget by more than
-         * the tolerance are skipped, so the count lands within it.
+         * Takes collapses cheapest first and applies the valid ones until the budget is met. A
+         * vertex whose neighbourhood or quadric changed was re-ranked (its list replaced); a
+         * candidate found invalid is dropped until then. Collapses that would undershoot the budget
+         * by more than the tolerance are skipped, so the count lands within it.
          */
         void collapseEdges() {
             int target = options.targetTriangles;
             int low = target - tolerance;
             while (liveTriangles > target && !queue.isEmpty()) {
-                int u = queue.topFrom(), v = queue.topTo(), ver = queue.topVersion();
+                int u = queue.topFrom(), v = queue.topTo();
                 double cost = queue.topCost();
-                queue.pop();
-                if (removed[u] || removed[v] || version[u] != ver) {
+                queue.advance();
+                if (removed[u] || removed[v]) {
                     continue;
                 }
                 int pu = partner[u];
@@ -1646,8 +1821,10 @@ public final class MorphAwareSimplifier {
                 // The pairs are independent (no shared ring), so collapsing (u, v) leaves the
                 // partner's triangles and thus its wedge map as canCollapse found them.
                 apply(u, v, edgeWedges);
+                pushCandidates(u); // removed: no candidates left
                 if (pu >= 0) {
                     apply(pu, pv, partnerWedges);
+                    pushCandidates(pu);
                 }
                 double covered = vertexArea[v] + (pu >= 0 ? vertexArea[pv] : 0);
                 largestError =
@@ -1714,7 +1891,6 @@ public final class MorphAwareSimplifier {
         }
 
         private void bump(int w) {
-            version[w]++;
             pushCandidates(w);
         }
 
@@ -1839,16 +2015,17 @@ public final class MorphAwareSimplifier {
             double bx = px(p, b) - ax, by = py(p, b) - ay, bz = pz(p, b) - az;
             double vx = px(p, v) - ax, vy = py(p, v) - ay, vz = pz(p, v) - az;
             double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
-            int o = p * nv * 3, iv = o + 3 * rep[v], ia = o + 3 * rep[a], ib = o + 3 * rep[b];
+            int iv = (rep[v] * poses + p) * 3, ia = (rep[a] * poses + p) * 3;
+            int ib = (rep[b] * poses + p) * 3;
             double sx = inputNormal[iv] + inputNormal[ia] + inputNormal[ib];
             double sy = inputNormal[iv + 1] + inputNormal[ia + 1] + inputNormal[ib + 1];
             double sz = inputNormal[iv + 2] + inputNormal[ia + 2] + inputNormal[ib + 2];
             if (nx * sx + ny * sy + nz * sz <= 0) {
                 return true;
             }
-            iv = o + 3 * v;
-            ia = o + 3 * a;
-            ib = o + 3 * b;
+            iv = (v * poses + p) * 3;
+            ia = (a * poses + p) * 3;
+            ib = (b * poses + p) * 3;
             sx = storedNormal[iv] + storedNormal[ia] + storedNormal[ib];
             sy = storedNormal[iv + 1] + storedNormal[ia + 1] + storedNormal[ib + 1];
             sz = storedNormal[iv + 2] + storedNormal[ia + 2] + storedNormal[ib + 2];
@@ -1902,11 +2079,13 @@ public final class MorphAwareSimplifier {
             vertexTriCount[u] = 0;
             removed[u] = true;
             for (int p = 0; p < errorPoses; p++) {
-                int qu = (p * nv + u) * 10, qv = (p * nv + v) * 10;
+                int qu = (u * errorPoses + p) * 10, qv = (v * errorPoses + p) * 10;
                 for (int k = 0; k < 10; k++) {
                     quadric[qv + k] += quadric[qu + k];
                 }
             }
+            selfCostValid[v] = false;
+            quadricChanged[v] = collapses + 1;
             vertexArea[v] += vertexArea[u];
         }
 
