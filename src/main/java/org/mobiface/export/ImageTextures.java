@@ -1,7 +1,6 @@
 package org.mobiface.export;
 
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -15,9 +14,11 @@ import org.mobiface.core.format.TextureCodec;
 import org.mobiface.core.mesh.TextureImage;
 
 /**
- * The desktop's {@link TextureCodec}: PNG and JPEG (anything javax.imageio reads) to {@link
- * TextureImage} and PNG back. The image size is read from the header and checked against {@link
- * ModelLimits} before any pixel is decoded, so a small file cannot ask for gigabytes.
+ * The desktop's {@link TextureCodec}: PNG, JPEG and WebP (anything javax.imageio reads, WebP
+ * through TwelveMonkeys) to {@link TextureImage} and PNG back. The image size is read from the
+ * header and checked against {@link ModelLimits} before any pixel is decoded, so a small file
+ * cannot ask for gigabytes; reading past the file's end is bounded ({@link BoundedImageInput}), so
+ * a short one cannot cost seconds.
  *
  * <p>Thread-safe (each call uses its own reader and writer; the disk cache is off).
  */
@@ -33,11 +34,12 @@ public final class ImageTextures implements TextureCodec {
 
     @Override
     public TextureImage decode(String name, byte[] data) {
-        try (ImageInputStream in = ImageIO.createImageInputStream(new ByteArrayInputStream(data))) {
-            Iterator<ImageReader> readers = in == null ? null : ImageIO.getImageReaders(in);
-            if (readers == null || !readers.hasNext()) {
+        try (ImageInputStream in = new BoundedImageInput(data)) {
+            Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+            if (!readers.hasNext()) {
                 throw InvalidInputException.of(
-                        name, "not an image format this platform reads (PNG or JPEG expected)");
+                        name,
+                        "not an image format this platform reads (PNG, JPEG or WebP expected)");
             }
             ImageReader reader = readers.next();
             try {

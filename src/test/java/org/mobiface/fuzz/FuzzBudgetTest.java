@@ -41,7 +41,9 @@ class FuzzBudgetTest {
                     "GltfReaderFuzzTest#json",
                     "GltfReaderFuzzTest#glb",
                     "ObjSetFuzzTest#objSet",
-                    "BinaryModelFuzzTest#mfm");
+                    "BinaryModelFuzzTest#mfm",
+                    "MeshoptDecoderFuzzTest#stream",
+                    "ImageTextureFuzzTest#image");
 
     private static final String DURATION = System.getProperty("mobiface.fuzz.duration", "15s");
 
