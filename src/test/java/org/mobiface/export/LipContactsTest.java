@@ -225,6 +225,132 @@ class LipContactsTest {
         assertTrue(checked >= 9, "closure frames checked: " + checked);
     }
 
+    /** Brow (4.1–4.6) and eyelid (3.1–3.4: upper and lower lid middles) feature points. */
+    static final String[] UPPER_FACE = {
+        "4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "3.1", "3.2", "3.3", "3.4"
+    };
+
+    /**
+     * Under {@code --blend layered} speech owns the lower face only: at every frame of full
+     * articulation (viseme weights summing to 1) inside the hold of each emotion at 1.0 and 0.5,
+     * the brows and lids move as far as with that emotion alone at the same weight (within 2 % and
+     * 0.05 mm per point; before the upper-face parts they moved half as far), at the master and the
+     * 922 and 304 levels, while the same performances keep every b/m/p closed and every f/v on the
+     * teeth. Blinking is off so the lids show the emotion only. Prints the ratio per emotion.
+     */
+    @Test
+    void underLayeredTheBrowsAndLidsKeepTheWholeEmotionAtFullArticulation() {
+        StringBuilder failures = new StringBuilder();
+        StringBuilder report = new StringBuilder();
+        int frames = 0;
+        for (String emotion : EMOTIONS) {
+            for (String intensity : new String[] {"1.0", "0.5"}) {
+                String name = emotion + " " + intensity;
+                Utterance u = SPOKEN.get(name);
+                AnimationOptions o =
+                        AnimationOptions.builder()
+                                .interpolation(InterpolationMode.COARTICULATED)
+                                .blend(BlendMode.LAYERED)
+                                .blink(false)
+                                .build();
+                Performance p = Performance.of(u, SET, o);
+                FaceAnimation a = p.animation();
+                float weight = Float.parseFloat(intensity);
+                double holdFrom = u.expressions().get(0).start() / (double) u.sampleRate() + 0.25;
+                double holdTo = u.expressions().get(0).end() / (double) u.sampleRate();
+                float[] w = new float[a.targetCount()];
+                for (int l = 0; l < LEVELS.size(); l++) {
+                    MorphMesh level = LEVELS.get(l);
+                    LipContacts c = LipContacts.measure(p, level, FPS);
+                    if (c.closures.framesMet != c.closures.frames
+                            || c.contacts.framesMet != c.contacts.frames
+                            || c.closures.worst > 0.02) {
+                        failures.append(name + " " + LEVEL_NAMES.get(l) + ": contacts lost\n");
+                    }
+                    MouthOfModel face = new MouthOfModel(level, UPPER_FACE);
+                    double[][] alone = displacements(face, List.of(emotion), new float[] {weight});
+                    double moved = 0;
+                    double movedAlone = 0;
+                    for (int k = 0; k < p.frameCount(FPS); k++) {
+                        double t = Performance.frameTime(k, FPS);
+                        a.evaluate(t, w);
+                        double speech = 0;
+                        for (int v = 0; v < a.targetIndex("anger"); v++) {
+                            speech += w[v];
+                        }
+                        if (speech < 0.99 || t < holdFrom || t > holdTo) {
+                            continue;
+                        }
+                        double[][] d = displacements(face, a.targetNames(), w);
+                        for (int q = 0; q < UPPER_FACE.length; q++) {
+                            double off = distance(d[q], alone[q]);
+                            double far = length(alone[q]);
+                            moved += length(d[q]);
+                            movedAlone += far;
+                            if (off > 0.02 * far + 0.00005) {
+                                failures.append(
+                                        String.format(
+                                                Locale.ROOT,
+                                                "%s %s t=%.3f %s: %.3f mm from the emotion"
+                                                        + " alone (which moves it %.3f mm)%n",
+                                                name,
+                                                LEVEL_NAMES.get(l),
+                                                t,
+                                                UPPER_FACE[q],
+                                                1000 * off,
+                                                1000 * far));
+                            }
+                        }
+                        frames++;
+                    }
+                    if (l == 0) {
+                        report.append(
+                                String.format(
+                                        Locale.ROOT,
+                                        "%s: brows and lids at full articulation move %.3f of"
+                                                + " the emotion alone%n",
+                                        name,
+                                        moved / movedAlone));
+                    }
+                    double most = 0;
+                    for (double[] x : alone) {
+                        most = Math.max(most, length(x));
+                    }
+                    assertTrue(most > 0.0003, name + ": the emotion moves its upper face");
+                }
+            }
+        }
+        System.out.print(report);
+        assertTrue(frames >= 100, "frames of full articulation checked: " + frames);
+        assertEquals("", failures.toString());
+    }
+
+    /** Displacement of each {@link #UPPER_FACE} point from the neutral face in the given pose. */
+    private static double[][] displacements(MouthOfModel face, List<String> names, float[] w) {
+        double[][] d = new double[UPPER_FACE.length][3];
+        face.pose(names, w);
+        for (int q = 0; q < UPPER_FACE.length; q++) {
+            for (int k = 0; k < 3; k++) {
+                d[q][k] = face.coordinate(UPPER_FACE[q], k);
+            }
+        }
+        face.pose(names, new float[w.length]);
+        for (int q = 0; q < UPPER_FACE.length; q++) {
+            for (int k = 0; k < 3; k++) {
+                d[q][k] -= face.coordinate(UPPER_FACE[q], k);
+            }
+        }
+        return d;
+    }
+
+    private static double length(double[] v) {
+        return Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    }
+
+    private static double distance(double[] a, double[] b) {
+        return length(new double[] {a[0] - b[0], a[1] - b[1], a[2] - b[2]});
+    }
+
     private static int corner() {
         return LEVELS.get(0).featurePoints().get("8.3").vertex();
     }

@@ -11,8 +11,8 @@ import org.mobiface.core.InvalidInputException;
  *   <li>{@link #PAPER}: the paper's rule, every weight and the sum of all weights in [0,1]; when
  *       the sum exceeds 1 every weight is scaled by the same factor.
  *   <li>{@link #LAYERED}: speech over emotion, the default. Viseme weights sum to at most 1,
- *       emotion weights sum to at most 1 and are attenuated by half the speech drive, blink is
- *       independent.
+ *       emotion weights sum to at most 1 and their lower face is attenuated by half the speech
+ *       drive (the upper face keeps the whole emotion), blink is independent.
  * </ul>
  *
  * <p>Immutable and thread-safe; {@link #apply} allocates nothing.
@@ -22,9 +22,11 @@ public enum BlendMode {
     LAYERED;
 
     /**
-     * Share of the emotion removed where speech drives the mouth fully. Emotion targets move the
-     * mouth too (joy widens it, surprise drops the jaw); on top of a full viseme they would double
-     * the motion. Removing all of it would flatten the brows and eyes while talking, so half goes.
+     * Share of the emotion's lower face removed where speech drives the mouth fully. Emotion
+     * targets move the mouth too (joy widens it, surprise drops the jaw); on top of a full viseme
+     * they would double the motion. Removing all of it would flatten the emotion's mouth while
+     * talking, so half goes. The brows and eyes keep the whole emotion (the {@code <emotion>Upper}
+     * targets, {@link FaceAnimation}).
      */
     static final float SPEECH_ATTENUATION = 0.5f;
 
@@ -58,8 +60,12 @@ public enum BlendMode {
      *
      * @param contact the share of the viseme weights the lip contacts hold ({@link
      *     VisemeTrack#evaluate}); under {@link #PAPER} that share is served before the others
+     * @return the factor speech left the emotions' lower face at: 1 − 0.5·S under {@link #LAYERED}
+     *     (the emotions' upper face keeps the whole capped weight, the emotion weight divided by
+     *     this), 1 under {@link #PAPER}, where no part of the face has priority
      */
-    void apply(float[] w, int visemes, int emotions, int count, float contact) {
+    float apply(float[] w, int visemes, int emotions, int count, float contact) {
+        float lowerFace = 1f;
         switch (this) {
             case PAPER -> {
                 // All weights share one budget: scale them all alike, keeping their proportions,
@@ -98,7 +104,8 @@ public enum BlendMode {
                 for (int i = visemes; i < visemes + emotions; i++) {
                     emotion += w[i];
                 }
-                double factor = (emotion > 1 ? 1 / emotion : 1) * (1 - SPEECH_ATTENUATION * speech);
+                lowerFace = (float) (1 - SPEECH_ATTENUATION * speech);
+                double factor = (emotion > 1 ? 1 / emotion : 1) * lowerFace;
                 if (factor != 1) {
                     scale(w, visemes, visemes + emotions, factor);
                 }
@@ -108,6 +115,7 @@ public enum BlendMode {
             float x = w[i];
             w[i] = x > 1f ? 1f : (x >= 0f ? x : 0f); // NaN-safe: NaN becomes 0
         }
+        return lowerFace;
     }
 
     private static void scale(float[] w, int from, int to, double factor) {

@@ -15,7 +15,8 @@ import org.mobiface.core.speech.Utterance;
  * docs/animation.md describes the modes, the blend rules and the blink model with their numbers.
  *
  * <p>Targets, in order: the viseme set's targets as given, then {@code anger}, {@code disgust},
- * {@code joy}, {@code fear}, {@code surprise}, {@code sadness}, then {@code blink}. Time is the
+ * {@code joy}, {@code fear}, {@code surprise}, {@code sadness}, then {@code blink}, then the six
+ * emotions' lips-together variants and their upper-face parts ({@link #targetNames()}). Time is the
  * audio clock in seconds from the first sample.
  *
  * <p>Immutable after {@link #build}. {@link #evaluate} is thread-safe as long as each thread passes
@@ -32,6 +33,14 @@ public final class FaceAnimation {
      * under emotion"). During a lip contact the contact share of each emotion's weight moves to it.
      */
     public static final String CLOSED_SUFFIX = "Closed";
+
+    /**
+     * Suffix of an emotion's upper-face part ({@code surpriseUpper}): its brows, lids and cheek
+     * raise only (docs/animation.md, "Upper face under speech"). Under {@link BlendMode#LAYERED} it
+     * carries what the speech attenuation takes from the emotion, so the upper face keeps the whole
+     * emotion while speech owns the lower face.
+     */
+    public static final String UPPER_SUFFIX = "Upper";
 
     private final List<String> targetNames;
     private final int visemeCount;
@@ -92,6 +101,9 @@ public final class FaceAnimation {
         for (Emotion e : EmotionRamps.DRIVEN) {
             add(names, index, closedTarget(e.targetName()));
         }
+        for (Emotion e : EmotionRamps.DRIVEN) {
+            add(names, index, upperTarget(e.targetName()));
+        }
 
         VisemeSegments segments = VisemeSegments.of(u, visemeKeys, visemeIndex, o.silenceTarget());
         int v = visemeTargets.size();
@@ -126,6 +138,11 @@ public final class FaceAnimation {
         return emotionTarget + CLOSED_SUFFIX;
     }
 
+    /** The upper-face part of an emotion target: {@code surprise} -> {@code surpriseUpper}. */
+    public static String upperTarget(String emotionTarget) {
+        return emotionTarget + UPPER_SUFFIX;
+    }
+
     private static void add(List<String> names, Map<String, Integer> index, String name) {
         if (index.put(name, names.size()) != null) {
             throw new IllegalArgumentException("target '" + name + "' appears twice");
@@ -135,7 +152,8 @@ public final class FaceAnimation {
 
     /**
      * The viseme targets, then the six emotions, then {@code blink}, then the six emotions'
-     * lips-together variants ({@link #closedTarget}) in the same order.
+     * lips-together variants ({@link #closedTarget}), then their upper-face parts ({@link
+     * #upperTarget}), both in the emotions' order.
      */
     public List<String> targetNames() {
         return targetNames;
@@ -181,28 +199,43 @@ public final class FaceAnimation {
             out[e0 + i] = emotions[i].valueAt(t);
         }
         out[e0 + n] = blink.valueAt(t);
-        blend.apply(out, visemeCount, n, e0 + n + 1, contact);
+        float lowerFace = blend.apply(out, visemeCount, n, e0 + n + 1, contact);
+        // The upper face keeps the emotion before the speech attenuation: held in the upper slots
+        // until the end, where each becomes what the upper face adds to the lower face's share.
+        int closed = e0 + n + 1;
+        int upper = closed + n;
+        for (int i = 0; i < n; i++) {
+            out[upper + i] = Math.min(1f, out[e0 + i] / lowerFace);
+        }
         if (overlayEmotion >= e0 && overlayEmotion < e0 + n && level > 0f) {
             float p = Math.min(1f, level);
-            for (int i = e0; i < e0 + n; i++) {
-                if (i != overlayEmotion) {
-                    out[i] *= 1f - p;
+            for (int i = 0; i < n; i++) {
+                if (e0 + i != overlayEmotion) {
+                    out[e0 + i] *= 1f - p;
+                    out[upper + i] *= 1f - p;
                 }
             }
+            int o = overlayEmotion - e0;
             out[overlayEmotion] = Math.max(out[overlayEmotion], p);
+            out[upper + o] = Math.max(out[upper + o], p);
             if (blend == BlendMode.PAPER) {
                 blend.apply(out, visemeCount, n, e0 + n + 1, contact);
+                for (int i = 0; i < n; i++) {
+                    out[upper + i] = out[e0 + i]; // no part of the face has priority
+                }
             }
         }
         // Speech owns the lips during a contact: the contact share of each emotion moves to its
         // lips-together variant, which keeps the brows, eyes and mouth corners. The two weights
-        // add up to the emotion's, so every sum the blend mode bounds stays as it was.
-        int closed = e0 + n + 1;
+        // add up to the emotion's, so every sum the blend mode bounds stays as it was. The upper
+        // part then adds what speech took from the emotion (nothing under paper), so the brows and
+        // lids move as far as with the emotion alone.
         for (int i = 0; i < n; i++) {
             float w = out[e0 + i];
             float c = contact * w;
             out[closed + i] = c;
             out[e0 + i] = w - c;
+            out[upper + i] = Math.max(0f, out[upper + i] - w);
         }
     }
 }

@@ -25,8 +25,9 @@ import org.mobiface.core.format.ModelFolder;
  * has those, else {@code oculus15} when it has Oculus, VRM vowel or ARKit mouth shapes. The roles a
  * model should have are that set's visemes, the six emotions and {@code blink}; {@link
  * #missingRoles()} lists those it lacks and {@link #message()} says what the animation does without
- * them. Each resolved emotion also gets its lips-together role ({@code surpriseClosed}): the
- * model's own target by the tables, else derived by {@link LipParting}.
+ * them. Each resolved emotion also gets its lips-together role ({@code surpriseClosed}) and its
+ * upper-face role ({@code surpriseUpper}): the model's own target by the tables, else derived by
+ * {@link EmotionPart}.
  *
  * <p>Immutable and thread-safe.
  */
@@ -155,7 +156,8 @@ public final class TargetRoles {
                 }
             }
         }
-        LipParting.derive(EMOTION_ROLES, roles, ruleOf);
+        EmotionPart.CLOSED.derive(EMOTION_ROLES, roles, ruleOf);
+        EmotionPart.UPPER.derive(EMOTION_ROLES, roles, ruleOf);
         String[] choice = visemeSet(roles, ruleOf);
         String set = choice[0];
         List<String> expected = new ArrayList<>();

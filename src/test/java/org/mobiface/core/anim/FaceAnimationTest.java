@@ -10,6 +10,8 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.script.Emotion;
+import org.mobiface.core.speech.EmotionSpan;
 import org.mobiface.core.speech.TimedLabel;
 import org.mobiface.core.speech.Utterance;
 
@@ -21,10 +23,10 @@ class FaceAnimationTest {
     private static final int V = 16;
 
     @Test
-    void targetsAreVisemesThenEmotionsThenBlinkThenTheLipsTogetherVariants() {
+    void targetsAreVisemesThenEmotionsThenBlinkThenTheLipsTogetherVariantsThenTheUpperFaces() {
         FaceAnimation a =
                 TestUtterances.animate(TestUtterances.of("pau", 100), AnimationOptions.defaults());
-        assertEquals(V + 13, a.targetCount());
+        assertEquals(V + 19, a.targetCount());
         assertEquals("viseme1", a.targetNames().get(0));
         assertEquals(
                 List.of("anger", "disgust", "joy", "fear", "surprise", "sadness", "blink"),
@@ -38,6 +40,15 @@ class FaceAnimationTest {
                         "surpriseClosed",
                         "sadnessClosed"),
                 a.targetNames().subList(V + 7, V + 13));
+        assertEquals(
+                List.of(
+                        "angerUpper",
+                        "disgustUpper",
+                        "joyUpper",
+                        "fearUpper",
+                        "surpriseUpper",
+                        "sadnessUpper"),
+                a.targetNames().subList(V + 13, V + 19));
         assertEquals(V + 2, a.targetIndex("joy"));
         assertEquals(-1, a.targetIndex("neutral"));
     }
@@ -71,6 +82,7 @@ class FaceAnimationTest {
                         a.evaluate(t, w);
                         double visemes = 0;
                         double emotions = 0;
+                        double wholeEmotions = 0; // each emotion with its two parts
                         double all = 0;
                         for (int i = 0; i < w.length; i++) {
                             assertTrue(
@@ -81,6 +93,9 @@ class FaceAnimationTest {
                             } else if (i < V + 6) {
                                 emotions += w[i];
                             }
+                            if (i >= V && i < V + 6 || i >= V + 7) {
+                                wholeEmotions += w[i];
+                            }
                         }
                         assertTrue(visemes <= 1 + 1e-5, o + " t=" + t + " viseme sum " + visemes);
                         if (blend == BlendMode.PAPER) {
@@ -88,6 +103,14 @@ class FaceAnimationTest {
                         } else {
                             assertTrue(
                                     emotions <= 1 + 1e-5, o + " t=" + t + " emotions " + emotions);
+                            assertTrue(
+                                    wholeEmotions <= 1 + 1e-5,
+                                    o + " t=" + t + " emotions with parts " + wholeEmotions);
+                        }
+                        if (blend == BlendMode.PAPER) {
+                            for (int i = V + 13; i < V + 19; i++) {
+                                assertEquals(0f, w[i], o + " t=" + t + " paper upper part");
+                            }
                         }
                     }
                     if (mode == InterpolationMode.COARTICULATED && blend == BlendMode.LAYERED) {
@@ -237,6 +260,7 @@ class FaceAnimationTest {
             FaceAnimation layered = TestUtterances.animate(u, AnimationOptions.defaults());
             int surprise = paper.targetIndex("surprise");
             int closed = paper.targetIndex("surpriseClosed");
+            int upper = paper.targetIndex("surpriseUpper");
             float[] w = new float[paper.targetCount()];
             for (double t = 0; t < paper.durationSeconds(); t += 0.013) {
                 paper.evaluate(t, w, surprise, 1f);
@@ -248,7 +272,48 @@ class FaceAnimationTest {
                 assertTrue(sum <= 1 + 1e-5, "paper sum with the preview at " + t + ": " + sum);
                 layered.evaluate(t, w, surprise, 1f);
                 assertEquals(1f, w[surprise] + w[closed], 1e-5f, "layered preview at " + t);
+                assertEquals(0f, w[upper], 1e-5f, "a full preview is the whole face");
             }
         }
+    }
+
+    /**
+     * Under layered the speech attenuation takes only the emotion's lower face: at every time the
+     * emotion and its lips-together variant together carry (1 − 0.5·S) of the emotion's weight, S
+     * the viseme sum, and the upper-face part the rest, so the three add up to the weight the
+     * emotion has without speech (its ramps, the same utterance with every phone silent).
+     */
+    @Test
+    void underLayeredTheUpperFaceKeepsTheWholeEmotionAndTheLowerFaceGivesWay() {
+        List<EmotionSpan> joy08 = List.of(new EmotionSpan(Emotion.JOY, 0.8, 0, 1280));
+        Utterance joyful =
+                TestUtterances.of(joy08, "pau", 300, "aa", 200, "m", 80, "aa", 300, "pau", 400);
+        Utterance silent = TestUtterances.of(joy08, "pau", 1280);
+        AnimationOptions o = AnimationOptions.builder().blink(false).build();
+        FaceAnimation a = TestUtterances.animate(joyful, o);
+        FaceAnimation alone = TestUtterances.animate(silent, o);
+        int joy = a.targetIndex("joy");
+        int closed = a.targetIndex("joyClosed");
+        int upper = a.targetIndex("joyUpper");
+        float[] w = new float[a.targetCount()];
+        float[] wAlone = new float[alone.targetCount()];
+        int speaking = 0;
+        for (double t = 0; t < a.durationSeconds(); t += 0.01) {
+            a.evaluate(t, w);
+            alone.evaluate(t, wAlone);
+            double s = 0;
+            for (int i = 0; i < V; i++) {
+                s += w[i];
+            }
+            double whole = wAlone[joy];
+            assertEquals(0f, wAlone[upper], "no speech, no split");
+            assertEquals(whole, w[joy] + w[closed] + w[upper], 1e-5, "t=" + t);
+            assertEquals(whole * (1 - 0.5 * s), w[joy] + w[closed], 1e-5, "t=" + t);
+            if (s > 0.99 && whole > 0.7) {
+                assertEquals(0.4, w[upper], 0.01, "half the joy in the upper part at " + t);
+                speaking++;
+            }
+        }
+        assertTrue(speaking >= 5, "frames of full articulation: " + speaking);
     }
 }

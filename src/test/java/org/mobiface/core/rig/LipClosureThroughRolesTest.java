@@ -31,7 +31,8 @@ import org.mobiface.speech.freetts.FreeTTSSynthesizer;
  * (jawOpen, mouthOpen, mouthFunnel and mouthLowerDown part the lips; the Oculus visemes open or
  * close them). "Bob's big map of five vivid fjords" under surprise, fear and disgust, spoken by
  * FreeTTS with the oculus15 set, is bound and blended; at every frame inside a b/m/p phone the lip
- * vertices are within 0.5 mm. The ARKit surprise keeps its raised brows there.
+ * vertices are within 0.5 mm. The ARKit surprise keeps its raised brows there, in full (its
+ * upper-face role, derived from its recipe by roles/upper-face.txt).
  */
 class LipClosureThroughRolesTest {
     private static final int UPPER = 0;
@@ -181,8 +182,11 @@ class LipClosureThroughRolesTest {
             double[] r = atClosures(m, null, u);
             assertTrue(r[0] <= 0.0005, "ARKit lip gap at a closure: " + r[0]);
         }
-        // surprise = browInnerUp + browOuterUp*... keeps its brows up while the lips close
-        assertTrue(atClosures(m, null, SPOKEN.get(0))[1] > 0.002, "surprised brows at closures");
+        // surprise = browInnerUp + browOuterUpLeft + browOuterUpRight (+ eyeWide, jawOpen): the
+        // brows keep the whole emotion (0.006 + 0.004 + 0.004 m) while the lips close, though the
+        // closure is full articulation (layered halves the lower face there, not the brows)
+        double brow = atClosures(m, null, SPOKEN.get(0))[1];
+        assertEquals(0.014, brow, 0.0003, "surprised brows at closures");
     }
 
     @Test

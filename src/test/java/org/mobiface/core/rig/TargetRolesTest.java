@@ -91,6 +91,49 @@ class TargetRolesTest {
         assertTrue(r.ruleOf("joy").startsWith("arkit.roles:"));
     }
 
+    /**
+     * The upper-face roles (surpriseUpper, ...): a model's own target, a VRoid model's brow and eye
+     * parts, else the emotion's recipe within roles/upper-face.txt; a whole-face emotion target has
+     * no upper part (the neutral face), and an emotion the model lacks has no role at all.
+     */
+    @Test
+    void upperFaceRolesAreTheEmotionsBrowsLidsAndCheeks() {
+        List<String> arkit =
+                List.of(
+                        "browInnerUp",
+                        "browOuterUpLeft",
+                        "browOuterUpRight",
+                        "eyeWideLeft",
+                        "eyeWideRight",
+                        "jawOpen",
+                        "cheekSquintLeft",
+                        "cheekSquintRight",
+                        "mouthSmileLeft",
+                        "mouthSmileRight");
+        TargetRoles a = TargetRoles.resolve(arkit, null);
+        assertEquals(
+                "[browInnerUp*1.0, browOuterUpLeft*1.0, browOuterUpRight*1.0, eyeWideLeft*1.0,"
+                        + " eyeWideRight*1.0]",
+                a.ingredients("surpriseUpper").toString());
+        assertEquals(
+                "[cheekSquintLeft*0.6, cheekSquintRight*0.6]", a.ingredients("joyUpper").toString());
+        assertTrue(a.ruleOf("joyUpper").endsWith("within roles/upper-face.txt"), a.ruleOf("joyUpper"));
+        assertNull(a.ingredients("angerUpper"), "no anger, no anger part");
+
+        List<String> ours = new ArrayList<>(OURS);
+        TargetRoles whole = TargetRoles.resolve(ours, null);
+        assertTrue(whole.ingredients("joyUpper").isEmpty(), "a whole-face joy has no split");
+        ours.add("joyUpper");
+        TargetRoles own = TargetRoles.resolve(ours, null);
+        assertEquals("joyUpper", own.ingredients("joyUpper").get(0).name());
+
+        TargetRoles vroid =
+                TargetRoles.resolve(List.of("Fcl_ALL_Joy", "Fcl_BRW_Joy", "Fcl_EYE_Joy"), null);
+        assertEquals("[Fcl_BRW_Joy*1.0, Fcl_EYE_Joy*1.0]", vroid.ingredients("joyUpper").toString());
+        TargetRoles vrm1 = TargetRoles.resolve(List.of("happy", "surprised"), null);
+        assertTrue(vrm1.ingredients("joyUpper").isEmpty(), "VRM's happy is the whole face");
+    }
+
     @Test
     void vrmPresetsMapToRoles() {
         TargetRoles v0 =
