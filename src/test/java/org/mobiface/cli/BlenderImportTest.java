@@ -64,12 +64,12 @@ class BlenderImportTest {
         JsonNode objects = report.get("objects");
         assertEquals(1, objects.size(), objects.toString());
         JsonNode face = objects.get(0);
-        assertEquals(30, face.get("shapeKeys").size(), face.get("shapeKeys").toString());
+        assertEquals(36, face.get("shapeKeys").size(), face.get("shapeKeys").toString());
         assertTrue(face.get("action").asText().startsWith("paper"), face.get("action").asText());
         for (int k : keys) {
             JsonNode values = face.get("values").get(Double.toString(k * 0.8));
             JsonNode expected = frames.get(k).get("weights");
-            assertEquals(30, values.size(), "an fcurve per shape key");
+            assertEquals(36, values.size(), "an fcurve per shape key");
             values.fields()
                     .forEachRemaining(
                             v -> {

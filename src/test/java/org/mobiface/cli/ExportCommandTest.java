@@ -73,7 +73,8 @@ class ExportCommandTest {
         float[] times = glb.floats(sampler.get("input").asInt());
         float[] weights = glb.floats(sampler.get("output").asInt());
         String[] names = glb.targetNames();
-        assertEquals(30, names.length); // neutral, 16 visemes, 6 emotions, 3 blinks, 4 *Closed
+        // neutral, 16 visemes, 6 emotions, 3 blinks, 4 *Closed, 6 *Upper
+        assertEquals(36, names.length);
         JsonNode frames = timeline.get("frames");
         assertEquals(frames.size(), times.length, "a key per frame at 30 fps");
         assertEquals(times.length * names.length, weights.length);

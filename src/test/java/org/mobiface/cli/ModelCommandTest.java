@@ -61,7 +61,8 @@ class ModelCommandTest {
         JsonNode info = json("model", "info", "--json");
         int triangles = info.get("triangles").asInt();
         assertTrue(triangles >= 5000 && triangles <= 20000, "master size " + triangles);
-        assertEquals(30, info.get("targets").size()); // 26 and four lips-together variants
+        // 26, four lips-together variants and six upper-face parts
+        assertEquals(36, info.get("targets").size());
         assertTrue(info.get("featurePoints").size() >= 20);
         assertEquals(0, info.get("missingRoles").size(), info.get("missingRoles").toString());
         JsonNode mem = info.get("memory");
@@ -117,8 +118,8 @@ class ModelCommandTest {
                 CliProcess.run(dir, "model", "sheet", "-o", "sheet.png", "--cell", "100x120");
         assertEquals(0, r.exitCode, r.stderr);
         BufferedImage sheet = ImageIO.read(dir.resolve("sheet.png").toFile());
-        // 30 cells (neutral and 29 targets) in rows of six: five rows.
-        assertEquals(5, Math.round(sheet.getHeight() / (float) (120 + 20)), sheet.getHeight() + "");
+        // 36 cells (neutral and 35 targets) in rows of six: six rows.
+        assertEquals(6, Math.round(sheet.getHeight() / (float) (120 + 20)), sheet.getHeight() + "");
         assertTrue(sheet.getWidth() >= 6 * 100, sheet.getWidth() + "");
     }
 }

@@ -144,7 +144,7 @@ class WebPlayerTest {
                             w.getKey() + " at " + shot.get("asked"));
                     compared++;
                 }
-                assertEquals(30, compared, "every target of " + mesh.get("mesh"));
+                assertEquals(36, compared, "every target of " + mesh.get("mesh"));
             }
         }
         assertEquals(

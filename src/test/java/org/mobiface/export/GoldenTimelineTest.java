@@ -2,6 +2,7 @@ package org.mobiface.export;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.fail;
 
 import java.io.ByteArrayOutputStream;
 import java.io.InputStream;
@@ -30,10 +31,16 @@ import org.mobiface.core.viseme.VisemeSets;
  * for issue 9 (speech owns the mouth): the six lips-together roles ({@code joyClosed}, ...) join
  * every frame's weights, and only the frames in and around the b, m, f and v phones changed (the
  * contact held over the whole phone, the emotion's share moved to its variant, viseme8's lower lip
- * on the incisors). To renew it after an intended change, write the new timeline over
- * src/test/resources/org/mobiface/export/paper-scripted.timeline.json and say why in the commit.
+ * on the incisors). Renewed again for issue 9's upper face: the six upper-face roles ({@code
+ * joyUpper}, ...) join every frame's weights, non-zero where an emotion meets speech; every other
+ * weight and the mouth are as before. To renew it after an intended change, run the test with
+ * {@code -Dmobiface.updateGoldens=true} (it rewrites
+ * src/test/resources/org/mobiface/export/paper-scripted.timeline.json and fails), look at the diff
+ * and say why in the commit.
  */
 class GoldenTimelineTest {
+    private static final String GOLDEN = "paper-scripted.timeline.json";
+
     @Test
     void thePaperSamplesTimelineIsByteForByteTheGolden() throws Exception {
         ScriptedSynthesizer synth = new ScriptedSynthesizer();
@@ -50,8 +57,12 @@ class GoldenTimelineTest {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         new TimelineWriter(p, 30, new MouthOfModel(DefaultHead.generate()))
                 .writeJson(out, "scripted");
+        if (Boolean.getBoolean("mobiface.updateGoldens")) {
+            Files.write(Paths.get("src/test/resources/org/mobiface/export", GOLDEN), out.toByteArray());
+            fail("not checked: -Dmobiface.updateGoldens=true rewrote " + GOLDEN);
+        }
         byte[] golden;
-        try (InputStream in = getClass().getResourceAsStream("paper-scripted.timeline.json")) {
+        try (InputStream in = getClass().getResourceAsStream(GOLDEN)) {
             assertNotNull(in, "golden timeline missing from the test resources");
             golden = in.readAllBytes();
         }

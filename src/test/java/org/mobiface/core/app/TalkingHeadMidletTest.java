@@ -91,8 +91,9 @@ class TalkingHeadMidletTest {
         List<String> names = head.targetNames();
         assertEquals("viseme1", names.get(0));
         assertTrue(names.contains("joy"));
-        assertEquals("blink", names.get(names.size() - 7));
-        assertEquals("sadnessClosed", names.get(names.size() - 1));
+        assertEquals("blink", names.get(names.size() - 13));
+        assertEquals("sadnessClosed", names.get(names.size() - 7));
+        assertEquals("sadnessUpper", names.get(names.size() - 1));
     }
 
     @Test

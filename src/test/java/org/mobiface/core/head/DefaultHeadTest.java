@@ -49,7 +49,13 @@ class DefaultHeadTest {
         "angerClosed",
         "disgustClosed",
         "fearClosed",
-        "surpriseClosed"
+        "surpriseClosed",
+        "angerUpper",
+        "disgustUpper",
+        "joyUpper",
+        "fearUpper",
+        "surpriseUpper",
+        "sadnessUpper"
     };
 
     static MorphMesh head;
@@ -378,7 +384,7 @@ class DefaultHeadTest {
         assertEquals(GOLDEN_HASH, String.format("%016x", hash(head)));
     }
 
-    static final String GOLDEN_HASH = "44127faeafb064ac";
+    static final String GOLDEN_HASH = "5292653e1573c932";
 
     static long hash(MorphMesh m) {
         long h = 0xcbf29ce484222325L;

@@ -152,6 +152,7 @@ class LipClosureThroughRolesTest {
         float[] pos = new float[3 * model.base().vertexCount()];
         double worstGap = 0;
         double lowestBrow = Double.MAX_VALUE;
+        double onsetEnd = u.expressions().get(0).start() / (double) u.sampleRate() + 0.25;
         int frames = 0;
         for (TimedLabel ph : u.phones()) {
             String s = ph.label().toLowerCase(java.util.Locale.ROOT);
@@ -165,7 +166,7 @@ class LipClosureThroughRolesTest {
                 rig.evaluate(k / (double) FPS, weights);
                 blender.blend(weights, pos, null);
                 worstGap = Math.max(worstGap, Math.abs(pos[3 * UPPER + 1] - pos[3 * LOWER + 1]));
-                if (k / (double) FPS > 0.3) { // past the emotion's onset ramp
+                if (k / (double) FPS >= onsetEnd) { // in the emotion's hold
                     lowestBrow = Math.min(lowestBrow, pos[3 * BROW + 1] - 0.05);
                 }
                 frames++;
