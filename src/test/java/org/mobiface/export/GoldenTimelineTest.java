@@ -58,7 +58,8 @@ class GoldenTimelineTest {
         new TimelineWriter(p, 30, new MouthOfModel(DefaultHead.generate()))
                 .writeJson(out, "scripted");
         if (Boolean.getBoolean("mobiface.updateGoldens")) {
-            Files.write(Paths.get("src/test/resources/org/mobiface/export", GOLDEN), out.toByteArray());
+            Files.write(
+                    Paths.get("src/test/resources/org/mobiface/export", GOLDEN), out.toByteArray());
             fail("not checked: -Dmobiface.updateGoldens=true rewrote " + GOLDEN);
         }
         byte[] golden;

@@ -116,8 +116,10 @@ class TargetRolesTest {
                         + " eyeWideRight*1.0]",
                 a.ingredients("surpriseUpper").toString());
         assertEquals(
-                "[cheekSquintLeft*0.6, cheekSquintRight*0.6]", a.ingredients("joyUpper").toString());
-        assertTrue(a.ruleOf("joyUpper").endsWith("within roles/upper-face.txt"), a.ruleOf("joyUpper"));
+                "[cheekSquintLeft*0.6, cheekSquintRight*0.6]",
+                a.ingredients("joyUpper").toString());
+        assertTrue(
+                a.ruleOf("joyUpper").endsWith("within roles/upper-face.txt"), a.ruleOf("joyUpper"));
         assertNull(a.ingredients("angerUpper"), "no anger, no anger part");
 
         List<String> ours = new ArrayList<>(OURS);
@@ -129,7 +131,8 @@ class TargetRolesTest {
 
         TargetRoles vroid =
                 TargetRoles.resolve(List.of("Fcl_ALL_Joy", "Fcl_BRW_Joy", "Fcl_EYE_Joy"), null);
-        assertEquals("[Fcl_BRW_Joy*1.0, Fcl_EYE_Joy*1.0]", vroid.ingredients("joyUpper").toString());
+        assertEquals(
+                "[Fcl_BRW_Joy*1.0, Fcl_EYE_Joy*1.0]", vroid.ingredients("joyUpper").toString());
         TargetRoles vrm1 = TargetRoles.resolve(List.of("happy", "surprised"), null);
         assertTrue(vrm1.ingredients("joyUpper").isEmpty(), "VRM's happy is the whole face");
     }
