@@ -31,7 +31,8 @@ import org.mobiface.speech.freetts.FreeTTSSynthesizer;
  * (jawOpen, mouthOpen, mouthFunnel and mouthLowerDown part the lips; the Oculus visemes open or
  * close them). "Bob's big map of five vivid fjords" under surprise, fear and disgust, spoken by
  * FreeTTS with the oculus15 set, is bound and blended; at every frame inside a b/m/p phone the lip
- * vertices are within 0.5 mm. The ARKit surprise keeps its raised brows there.
+ * vertices are within 0.5 mm. The ARKit surprise keeps its raised brows there, in full (its
+ * upper-face role, derived from its recipe by roles/upper-face.txt).
  */
 class LipClosureThroughRolesTest {
     private static final int UPPER = 0;
@@ -151,6 +152,7 @@ class LipClosureThroughRolesTest {
         float[] pos = new float[3 * model.base().vertexCount()];
         double worstGap = 0;
         double lowestBrow = Double.MAX_VALUE;
+        double onsetEnd = u.expressions().get(0).start() / (double) u.sampleRate() + 0.25;
         int frames = 0;
         for (TimedLabel ph : u.phones()) {
             String s = ph.label().toLowerCase(java.util.Locale.ROOT);
@@ -164,7 +166,7 @@ class LipClosureThroughRolesTest {
                 rig.evaluate(k / (double) FPS, weights);
                 blender.blend(weights, pos, null);
                 worstGap = Math.max(worstGap, Math.abs(pos[3 * UPPER + 1] - pos[3 * LOWER + 1]));
-                if (k / (double) FPS > 0.3) { // past the emotion's onset ramp
+                if (k / (double) FPS >= onsetEnd) { // in the emotion's hold
                     lowestBrow = Math.min(lowestBrow, pos[3 * BROW + 1] - 0.05);
                 }
                 frames++;
@@ -181,8 +183,11 @@ class LipClosureThroughRolesTest {
             double[] r = atClosures(m, null, u);
             assertTrue(r[0] <= 0.0005, "ARKit lip gap at a closure: " + r[0]);
         }
-        // surprise = browInnerUp + browOuterUp*... keeps its brows up while the lips close
-        assertTrue(atClosures(m, null, SPOKEN.get(0))[1] > 0.002, "surprised brows at closures");
+        // surprise = browInnerUp + browOuterUpLeft + browOuterUpRight (+ eyeWide, jawOpen): the
+        // brows keep the whole emotion (0.006 + 0.004 + 0.004 m) while the lips close, though the
+        // closure is full articulation (layered halves the lower face there, not the brows)
+        double brow = atClosures(m, null, SPOKEN.get(0))[1];
+        assertEquals(0.014, brow, 0.0003, "surprised brows at closures");
     }
 
     @Test
