@@ -3,6 +3,7 @@ package org.mobiface.export;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.io.SerializedString;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.OutputStreamWriter;
@@ -28,6 +29,13 @@ import org.mobiface.core.speech.VoiceSpan;
  */
 public final class TimelineWriter {
     private static final JsonFactory JSON = new JsonFactory();
+    private static final SerializedString TIME = new SerializedString("time");
+    private static final SerializedString WEIGHTS = new SerializedString("weights");
+    private static final SerializedString MOUTH = new SerializedString("mouth");
+    private static final SerializedString OPEN = new SerializedString("open");
+    private static final SerializedString WIDTH = new SerializedString("width");
+
+    private final FixedDecimal decimal = new FixedDecimal();
 
     private final Performance performance;
     private final int fps;
@@ -86,7 +94,7 @@ public final class TimelineWriter {
             g.writeStartObject();
             g.writeNumberField("sampleRate", rate);
             g.writeFieldName("duration");
-            g.writeNumber(seconds(u.length(), rate));
+            seconds(g, u.length(), rate);
             g.writeNumberField("fps", fps);
             g.writeStringField("visemeSet", performance.visemeSet().name());
             g.writeStringField("interpolation", performance.options().interpolation().cliName());
@@ -127,11 +135,11 @@ public final class TimelineWriter {
                 g.writeStartObject();
                 g.writeStringField("emotion", e.emotion().targetName());
                 g.writeFieldName("start");
-                g.writeNumber(seconds(e.start(), rate));
+                seconds(g, e.start(), rate);
                 g.writeFieldName("end");
-                g.writeNumber(seconds(e.end(), rate));
+                seconds(g, e.end(), rate);
                 g.writeFieldName("intensity");
-                g.writeNumber(round(e.intensity(), 4));
+                number(g, e.intensity(), 4);
                 g.writeEndObject();
             }
             g.writeEndArray();
@@ -141,7 +149,7 @@ public final class TimelineWriter {
                 g.writeStartObject();
                 g.writeStringField("name", m.label());
                 g.writeFieldName("time");
-                g.writeNumber(seconds(m.start(), rate));
+                seconds(g, m.start(), rate);
                 g.writeEndObject();
             }
             g.writeEndArray();
@@ -151,8 +159,7 @@ public final class TimelineWriter {
         }
     }
 
-    private static void writeVoices(JsonGenerator g, Utterance u, String fallback)
-            throws IOException {
+    private void writeVoices(JsonGenerator g, Utterance u, String fallback) throws IOException {
         if (u.voices().isEmpty()) {
             if (fallback != null) {
                 g.writeStringField("voice", fallback);
@@ -174,9 +181,9 @@ public final class TimelineWriter {
             g.writeStringField("voice", v.voice());
             g.writeStringField("language", v.language());
             g.writeFieldName("start");
-            g.writeNumber(seconds(v.start(), u.sampleRate()));
+            seconds(g, v.start(), u.sampleRate());
             g.writeFieldName("end");
-            g.writeNumber(seconds(v.end(), u.sampleRate()));
+            seconds(g, v.end(), u.sampleRate());
             g.writeEndObject();
         }
         g.writeEndArray();
@@ -188,6 +195,10 @@ public final class TimelineWriter {
         float[] w = new float[anim.targetCount()];
         float[] mw = binding == null ? w : new float[binding.modelTargetCount()];
         List<String> keys = binding == null ? names : modelTargets;
+        SerializedString[] keyNames = new SerializedString[mw.length];
+        for (int i = 0; i < keyNames.length; i++) {
+            keyNames[i] = new SerializedString(keys.get(i));
+        }
         double[] openWidth = new double[2];
         int frames = performance.frameCount(fps);
         g.writeArrayFieldStart("frames");
@@ -195,24 +206,26 @@ public final class TimelineWriter {
             double t = Performance.frameTime(k, fps);
             anim.evaluate(t, w);
             g.writeStartObject();
-            g.writeFieldName("time");
-            g.writeNumber(round(t, 6));
-            g.writeObjectFieldStart("weights");
+            g.writeFieldName(TIME);
+            number(g, t, 6);
+            g.writeFieldName(WEIGHTS);
+            g.writeStartObject();
             if (binding != null) {
                 binding.apply(w, mw);
             }
             for (int i = 0; i < mw.length; i++) {
-                g.writeFieldName(keys.get(i));
-                g.writeNumber(round(mw[i], 4));
+                g.writeFieldName(keyNames[i]);
+                number(g, mw[i], 4);
             }
             g.writeEndObject();
             if (mouth != null) {
                 mouth.measure(names, w, openWidth);
-                g.writeObjectFieldStart("mouth");
-                g.writeFieldName("open");
-                g.writeNumber(round(openWidth[0], 4));
-                g.writeFieldName("width");
-                g.writeNumber(round(openWidth[1], 4));
+                g.writeFieldName(MOUTH);
+                g.writeStartObject();
+                g.writeFieldName(OPEN);
+                number(g, openWidth[0], 4);
+                g.writeFieldName(WIDTH);
+                number(g, openWidth[1], 4);
                 g.writeEndObject();
             }
             g.writeEndObject();
@@ -245,11 +258,11 @@ public final class TimelineWriter {
         w.flush();
     }
 
-    private static void writeInterval(JsonGenerator g, TimedLabel t, int rate) throws IOException {
+    private void writeInterval(JsonGenerator g, TimedLabel t, int rate) throws IOException {
         g.writeFieldName("start");
-        g.writeNumber(seconds(t.start(), rate));
+        seconds(g, t.start(), rate);
         g.writeFieldName("end");
-        g.writeNumber(seconds(t.end(), rate));
+        seconds(g, t.end(), rate);
     }
 
     private static BigDecimal seconds(long samples, int rate) {
@@ -258,8 +271,15 @@ public final class TimelineWriter {
                 .stripTrailingZeros();
     }
 
-    private static BigDecimal round(double v, int decimals) {
-        BigDecimal d = new BigDecimal(v).setScale(decimals, RoundingMode.HALF_EVEN);
-        return d.signum() == 0 ? BigDecimal.ZERO : d.stripTrailingZeros();
+    /** Seconds on the audio clock, rounded to microseconds (half-even), as a JSON number. */
+    private void seconds(JsonGenerator g, long samples, int rate) throws IOException {
+        int length = decimal.ratio(samples, rate, 6);
+        g.writeNumber(decimal.chars(), 0, length);
+    }
+
+    /** {@code v} rounded half-even to {@code decimals} places, trailing zeros stripped. */
+    private void number(JsonGenerator g, double v, int decimals) throws IOException {
+        int length = decimal.format(v, decimals);
+        g.writeNumber(decimal.chars(), 0, length);
     }
 }
