@@ -46,8 +46,10 @@ public final class FixedPointBlender {
     private final int normalBits;
     private final int[] basePositions;
     private final int[] baseNormals;
-    private final int[] start;
-    private final int[] vertex3;
+    private final int[] runStart;
+    private final int[] runOffset;
+    private final int[] runDelta;
+    private final int[] runLength;
     private final int[] positionDeltas;
     private final int[] normalDeltas;
     private final ActiveTargets active;
@@ -71,8 +73,10 @@ public final class FixedPointBlender {
         float ns = Math.scalb(1f, 16 + normalBits);
         this.basePositions = toFixedThenShift(mesh.base().positionsView(), positionBits);
         this.baseNormals = toFixedThenShift(mesh.base().normalsView(), normalBits);
-        this.start = sparse.start;
-        this.vertex3 = sparse.vertex3;
+        this.runStart = sparse.runStart;
+        this.runOffset = sparse.runOffset;
+        this.runDelta = sparse.runDelta;
+        this.runLength = sparse.runLength;
         this.positionDeltas = toFixed(sparse.positionDeltas, ps);
         this.normalDeltas = toFixed(sparse.normalDeltas, ns);
         this.active = new ActiveTargets(sparse.targetCount(), maxActiveTargets);
@@ -100,12 +104,32 @@ public final class FixedPointBlender {
     public void blend(float[] weights, int[] outPositions, int[] outNormals) {
         active.select(weights);
         System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        addDeltas(positionDeltas, outPositions);
-        dropGuardBits(outPositions, basePositions.length, positionBits);
-        if (outNormals != null) {
+        if (outNormals == null) {
+            addDeltas(positionDeltas, outPositions);
+        } else {
             System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-            addDeltas(normalDeltas, outNormals);
+            addBothDeltas(outPositions, outNormals);
             dropGuardBits(outNormals, baseNormals.length, normalBits);
+        }
+        dropGuardBits(outPositions, basePositions.length, positionBits);
+    }
+
+    /** Both attributes in one walk of the runs: half the loop overhead on short runs. */
+    private void addBothDeltas(int[] outPositions, int[] outNormals) {
+        int[] pd = positionDeltas;
+        int[] nd = normalDeltas;
+        for (int a = 0; a < active.count; a++) {
+            int t = active.index[a];
+            long w = weight(active.weight[a]);
+            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
+                int o = runOffset[r];
+                int k = runDelta[r];
+                int n = runLength[r];
+                for (int i = 0; i < n; i++) {
+                    outPositions[o + i] += (int) ((w * pd[k + i] + 0x8000L) >> 16);
+                    outNormals[o + i] += (int) ((w * nd[k + i] + 0x8000L) >> 16);
+                }
+            }
         }
     }
 
@@ -140,12 +164,13 @@ public final class FixedPointBlender {
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
             long w = weight(active.weight[a]);
-            int end = start[t + 1];
-            for (int j = start[t], k = 3 * start[t]; j < end; j++, k += 3) {
-                int v = vertex3[j];
-                out[v] += (int) ((w * deltas[k] + 0x8000L) >> 16);
-                out[v + 1] += (int) ((w * deltas[k + 1] + 0x8000L) >> 16);
-                out[v + 2] += (int) ((w * deltas[k + 2] + 0x8000L) >> 16);
+            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
+                int o = runOffset[r];
+                int k = runDelta[r];
+                int n = runLength[r];
+                for (int i = 0; i < n; i++) {
+                    out[o + i] += (int) ((w * deltas[k + i] + 0x8000L) >> 16);
+                }
             }
         }
     }

@@ -76,25 +76,52 @@ public final class FloatBlender {
     public void blend(float[] weights, float[] outPositions, float[] outNormals) {
         active.select(weights);
         System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        addDeltas(targets.positionDeltas, outPositions);
-        if (outNormals != null) {
-            System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-            addDeltas(targets.normalDeltas, outNormals);
+        if (outNormals == null) {
+            addDeltas(targets.positionDeltas, outPositions);
+            return;
+        }
+        System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
+        addBothDeltas(outPositions, outNormals);
+    }
+
+    /** Both attributes in one walk of the runs: half the loop overhead on short runs. */
+    private void addBothDeltas(float[] outPositions, float[] outNormals) {
+        int[] runStart = targets.runStart;
+        int[] runOffset = targets.runOffset;
+        int[] runDelta = targets.runDelta;
+        int[] runLength = targets.runLength;
+        float[] pd = targets.positionDeltas;
+        float[] nd = targets.normalDeltas;
+        for (int a = 0; a < active.count; a++) {
+            int t = active.index[a];
+            float w = active.weight[a];
+            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
+                int o = runOffset[r];
+                int k = runDelta[r];
+                int n = runLength[r];
+                for (int i = 0; i < n; i++) {
+                    outPositions[o + i] += w * pd[k + i];
+                    outNormals[o + i] += w * nd[k + i];
+                }
+            }
         }
     }
 
     private void addDeltas(float[] deltas, float[] out) {
-        int[] start = targets.start;
-        int[] vertex3 = targets.vertex3;
+        int[] runStart = targets.runStart;
+        int[] runOffset = targets.runOffset;
+        int[] runDelta = targets.runDelta;
+        int[] runLength = targets.runLength;
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
             float w = active.weight[a];
-            int end = start[t + 1];
-            for (int j = start[t], k = 3 * start[t]; j < end; j++, k += 3) {
-                int v = vertex3[j];
-                out[v] += w * deltas[k];
-                out[v + 1] += w * deltas[k + 1];
-                out[v + 2] += w * deltas[k + 2];
+            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
+                int o = runOffset[r];
+                int k = runDelta[r];
+                int n = runLength[r];
+                for (int i = 0; i < n; i++) {
+                    out[o + i] += w * deltas[k + i];
+                }
             }
         }
     }

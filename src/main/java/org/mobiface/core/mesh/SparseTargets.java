@@ -6,7 +6,17 @@ import java.util.List;
  * All morph targets of a model packed into flat arrays for blending: target {@code t} owns entries
  * {@code start[t] .. start[t+1]} of {@link #vertex3}, and three components each of the delta arrays
  * from {@code 3·start[t]}. Vertex indices are stored pre-multiplied by 3 (the offset of the
- * vertex's x in a position array), which saves a multiply per moved vertex in the hot loop.
+ * vertex's x in a position array).
+ *
+ * <p>The blenders walk the entries as <em>runs</em>: maximal stretches of a target's entries whose
+ * vertices are consecutive. Run {@code r} of target {@code t} ({@code runStart[t] <= r <
+ * runStart[t+1]}) covers {@code runLength[r]} floats (3 per vertex) of the output from {@code
+ * runOffset[r]} and the same number of delta components from {@code runDelta[r]}. A run's inner
+ * loop is then {@code out[o+i] += w·d[k+i]}: two streams with no index to load, no bounds check the
+ * JIT cannot hoist, and one the JIT vectorises; a target's deltas are read front to back. The
+ * generated head's targets move regions whose vertices are numbered row by row, so runs are long
+ * (about 60 vertices in the master, 2 to 8 at the handset levels). The sums are the same, in the
+ * same order, as the vertex-by-vertex walk.
  *
  * <p>Immutable after construction (the arrays are not exposed outside the package).
  */
@@ -15,6 +25,10 @@ final class SparseTargets {
     final int[] vertex3;
     final float[] positionDeltas;
     final float[] normalDeltas;
+    final int[] runStart;
+    final int[] runOffset;
+    final int[] runDelta;
+    final int[] runLength;
 
     SparseTargets(List<MorphTarget> targets) {
         this(targets, null);
@@ -53,6 +67,30 @@ final class SparseTargets {
                     System.arraycopy(mt.normalDeltasView(), 3 * j, normalDeltas, 3 * e, 3);
                     e++;
                 }
+            }
+        }
+        runStart = new int[targets.size() + 1];
+        int runs = 0;
+        for (int t = 0; t < targets.size(); t++) {
+            for (int e = start[t]; e < start[t + 1]; e++) {
+                if (e == start[t] || vertex3[e] != vertex3[e - 1] + 3) {
+                    runs++;
+                }
+            }
+            runStart[t + 1] = runs;
+        }
+        runOffset = new int[runs];
+        runDelta = new int[runs];
+        runLength = new int[runs];
+        int r = -1;
+        for (int t = 0; t < targets.size(); t++) {
+            for (int e = start[t]; e < start[t + 1]; e++) {
+                if (e == start[t] || vertex3[e] != vertex3[e - 1] + 3) {
+                    r++;
+                    runOffset[r] = vertex3[e];
+                    runDelta[r] = 3 * e;
+                }
+                runLength[r] += 3;
             }
         }
     }

@@ -71,6 +71,43 @@ class FloatBlenderTest {
         }
     }
 
+    /**
+     * The blender walks each target's runs of consecutive vertices (SparseTargets); the result is
+     * bit for bit the vertex-by-vertex sum in target order, with and without normals.
+     */
+    @Test
+    void runsBlendBitForBitLikeTheVertexByVertexSum() {
+        FloatBlender blender = new FloatBlender(MESH);
+        int len = MESH.base().vertexCount() * 3;
+        float[] pos = new float[len];
+        float[] nrm = new float[len];
+        float[] posOnly = new float[len];
+        Random rnd = new Random(12);
+        for (int trial = 0; trial < 30; trial++) {
+            float[] w = signedWeights(rnd, MESH.targets().size());
+            blender.blend(w, pos, nrm);
+            blender.blend(w, posOnly, null);
+            float[] p = MESH.base().positionsView().clone();
+            float[] n = MESH.base().normalsView().clone();
+            for (int t = 0; t < w.length; t++) {
+                if (!(Math.abs(w[t]) >= 1f / 65536f)) {
+                    continue;
+                }
+                MorphTarget mt = MESH.targets().get(t);
+                int[] v = mt.verticesView();
+                for (int j = 0; j < v.length; j++) {
+                    for (int c = 0; c < 3; c++) {
+                        p[3 * v[j] + c] += w[t] * mt.positionDeltasView()[3 * j + c];
+                        n[3 * v[j] + c] += w[t] * mt.normalDeltasView()[3 * j + c];
+                    }
+                }
+            }
+            assertArrayEquals(p, pos); // no delta: bit for bit (floatToIntBits)
+            assertArrayEquals(n, nrm);
+            assertArrayEquals(p, posOnly);
+        }
+    }
+
     @Test
     void zeroWeightsGiveTheBaseExactly() {
         FloatBlender blender = new FloatBlender(MESH);
