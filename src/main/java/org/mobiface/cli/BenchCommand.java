@@ -7,6 +7,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.mobiface.bench.InterleavedBlendMeasure;
 import org.mobiface.bench.PipelineMeasure;
 import org.mobiface.bench.RenderMeasure;
 import org.mobiface.core.InvalidInputException;
@@ -286,8 +287,27 @@ final class BenchCommand implements Runnable {
                                 + " built-ins).")
         List<String> models;
 
+        @Option(
+                names = "--interleaved",
+                description =
+                        "Instead of JMH: the same methods timed in short batches taking turns,"
+                                + " the fastest tenth of each method's batches reported (for a"
+                                + " machine other jobs share; InterleavedBlendMeasure).")
+        boolean interleaved;
+
+        @Option(
+                names = "--samples",
+                defaultValue = "400",
+                description =
+                        "--interleaved: batches per method and configuration (default"
+                                + " ${DEFAULT-VALUE}).")
+        int samples;
+
         @Override
         public Integer call() throws Exception {
+            if (interleaved) {
+                return interleaved();
+            }
             java.util.Map<String, String[]> params = new java.util.TreeMap<>();
             if (models != null) {
                 params.put("model", models.toArray(new String[0]));
@@ -297,6 +317,20 @@ final class BenchCommand implements Runnable {
                             org.mobiface.bench.Benchmarks.run(
                                     java.util.Collections.singletonList("BlendBenchmark"),
                                     params)));
+            return 0;
+        }
+
+        private int interleaved() throws java.io.IOException {
+            if (samples < 10 || samples > 100_000) {
+                throw InvalidInputException.inField(
+                        "command line", "--samples", "expected 10 to 100000");
+            }
+            List<String> specs =
+                    models != null ? models : Arrays.asList("default-head", "default-head-922");
+            List<InterleavedBlendMeasure.Row> rows =
+                    InterleavedBlendMeasure.measure(
+                            specs, Arrays.asList("1", "3", "all"), samples, 0.1);
+            System.out.print(InterleavedBlendMeasure.table(rows, samples));
             return 0;
         }
     }
