@@ -41,7 +41,8 @@ import picocli.CommandLine.Option;
             BenchCommand.Render.class,
             BenchLodCommand.class,
             BenchExportCommand.class,
-            BenchLanguagesCommand.class
+            BenchLanguagesCommand.class,
+            BenchStartupCommand.class
         })
 final class BenchCommand implements Runnable {
     @picocli.CommandLine.Spec picocli.CommandLine.Model.CommandSpec spec;

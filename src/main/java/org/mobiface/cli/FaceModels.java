@@ -8,6 +8,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.FutureTask;
+import java.util.function.Supplier;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.app.LevelChoice;
 import org.mobiface.core.head.DefaultHead;
@@ -23,6 +26,7 @@ import org.mobiface.export.ModelFiles;
  */
 final class FaceModels {
     private static MorphMesh defaultHead;
+    private static MorphMesh untexturedHead;
 
     private FaceModels() {}
 
@@ -37,6 +41,52 @@ final class FaceModels {
             defaultHead = DefaultHead.generate();
         }
         return defaultHead;
+    }
+
+    /**
+     * The default head for measuring, never drawing (the timeline's mouth metrics): the cached head
+     * when a command already made it, else {@link DefaultHead#generateUntextured()} (the same
+     * arrays without the textures, half the work), made once.
+     */
+    static MorphMesh defaultHeadGeometry() {
+        synchronized (FaceModels.class) {
+            if (defaultHead != null) {
+                return defaultHead;
+            }
+            if (untexturedHead == null) {
+                untexturedHead = DefaultHead.generateUntextured();
+            }
+            return untexturedHead;
+        }
+    }
+
+    /**
+     * Starts {@link #defaultHeadGeometry()} on a daemon thread, so a command makes the head while
+     * its main thread speaks (FreeTTS's allocation and synthesis take about as long); {@code get()}
+     * waits for it and rethrows what it threw.
+     */
+    static Supplier<MorphMesh> defaultHeadGeometryInBackground() {
+        FutureTask<MorphMesh> task = new FutureTask<>(FaceModels::defaultHeadGeometry);
+        Thread t = new Thread(task, "mobiface-default-head");
+        t.setDaemon(true);
+        t.start();
+        return () -> {
+            try {
+                return task.get();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("interrupted while making the default head", e);
+            } catch (ExecutionException e) {
+                Throwable c = e.getCause();
+                if (c instanceof RuntimeException r) {
+                    throw r;
+                }
+                if (c instanceof Error err) {
+                    throw err;
+                }
+                throw new IllegalStateException(c);
+            }
+        };
     }
 
     /** A model from a path, or the default head for null/"default". */

@@ -24,20 +24,25 @@ import picocli.CommandLine.Spec;
             "A 3D talking head: text with emotion tags in, a face speaking it with its lips in"
                     + " sync out.",
             "Results go to stdout or -o FILE; progress and messages to stderr."
-        },
-        subcommands = {
-            TimelineCommand.class,
-            RhubarbCommand.class,
-            RenderCommand.class,
-            SayCommand.class,
-            ModelCommand.class,
-            SimplifyCommand.class,
-            ExportCommand.class,
-            ServeCommand.class,
-            BenchCommand.class,
-            CommandLine.HelpCommand.class
         })
 public final class Main implements Runnable {
+    /**
+     * The subcommands, in the order {@code --help} lists them. Added in code rather than in the
+     * annotation so that a run of one command builds only that one (see {@link #commandLineFor}).
+     */
+    private static final Class<?>[] COMMANDS = {
+        TimelineCommand.class,
+        RhubarbCommand.class,
+        RenderCommand.class,
+        SayCommand.class,
+        ModelCommand.class,
+        SimplifyCommand.class,
+        ExportCommand.class,
+        ServeCommand.class,
+        BenchCommand.class,
+        CommandLine.HelpCommand.class
+    };
+
     /** Exit code for bad input. */
     public static final int EXIT_BAD_INPUT = 2;
 
@@ -57,11 +62,39 @@ public final class Main implements Runnable {
 
     /** Runs the command line and returns its exit code (tests call this). */
     public static int run(String... args) {
-        return newCommandLine().execute(args);
+        return commandLineFor(args).execute(args);
     }
 
+    /** The whole command tree: every command, as {@code --help} and {@code help} show it. */
     static CommandLine newCommandLine() {
-        return configure(new CommandLine(new Main()));
+        CommandLine cl = new CommandLine(new Main());
+        for (Class<?> c : COMMANDS) {
+            cl.addSubcommand(c);
+        }
+        return configure(cl);
+    }
+
+    /**
+     * The tree a run needs: when the first argument names a command, only that command (with its
+     * own subcommands). picocli instantiates every command of a tree and their options, mixins and
+     * static state when it builds one, about half a second of a cold JVM's class loading (model's
+     * Jackson mapper, bench's JMH, render's GL types) that {@code mobiface timeline} never uses.
+     * Anything else (no arguments, {@code --help}, {@code help}, a misspelt command, which gets
+     * suggestions from the full list) gets the whole tree. Parsing, help and errors of the named
+     * command are the same either way: its spec is the same.
+     */
+    static CommandLine commandLineFor(String... args) {
+        if (args.length > 0) {
+            for (Class<?> c : COMMANDS) {
+                if (c != CommandLine.HelpCommand.class
+                        && c.getAnnotation(Command.class).name().equals(args[0])) {
+                    CommandLine cl = new CommandLine(new Main());
+                    cl.addSubcommand(c);
+                    return configure(cl);
+                }
+            }
+        }
+        return newCommandLine();
     }
 
     /** Puts mobiface's error handling on a command line (tests run one command with it). */

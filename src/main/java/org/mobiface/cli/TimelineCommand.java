@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.function.Supplier;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
@@ -248,6 +249,9 @@ final class TimelineCommand implements Callable<Integer> {
             RhubarbWriter.checkDatFrameRate(datFrameRate);
         }
         progress(log, 0);
+        // The JSON's mouth is measured on the default head: make it while the voice speaks.
+        Supplier<MorphMesh> mouthHead =
+                chosen == Format.JSON ? FaceModels.defaultHeadGeometryInBackground() : null;
         MorphMesh model = null;
         RoleMapping mapping = models.mapping();
         TargetRoles roles = null;
@@ -299,8 +303,7 @@ final class TimelineCommand implements Callable<Integer> {
         switch (chosen) {
             case JSON -> {
                 TimelineWriter writer =
-                        new TimelineWriter(
-                                performance, fps, new MouthOfModel(FaceModels.defaultHead()));
+                        new TimelineWriter(performance, fps, new MouthOfModel(mouthHead.get()));
                 if (model != null) {
                     List<String> names = new ArrayList<>();
                     for (MorphTarget t : model.targets()) {

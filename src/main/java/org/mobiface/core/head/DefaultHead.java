@@ -48,6 +48,20 @@ public final class DefaultHead {
 
     /** Builds the head with the given target recipes. */
     public static MorphMesh generate(FacialTargets recipes) {
+        return generate(recipes, true);
+    }
+
+    /**
+     * The head without its textures (its materials name textures the model does not hold): the same
+     * positions, normals, texture coordinates, parts, targets and feature points as {@link
+     * #generate()}, in about half the time, because painting the skin texture is half the work. For
+     * what measures the head and never draws it: the timeline's mouth metrics.
+     */
+    public static MorphMesh generateUntextured() {
+        return generate(FacialTargets.builtIn(), false);
+    }
+
+    private static MorphMesh generate(FacialTargets recipes, boolean textured) {
         MeshBuilder b = new MeshBuilder();
         HeadSculptor head = new HeadSculptor();
         head.build(b);
@@ -105,12 +119,14 @@ public final class DefaultHead {
         for (int p = 0; p < b.partNames.size(); p++) {
             parts.add(new MeshPart(b.partNames.get(p), b.partMaterials.get(p), triangles.get(p)));
         }
-        HeadTextures paint = new HeadTextures(head, pos);
         List<TextureImage> textures = new ArrayList<>();
-        textures.add(paint.skin());
-        textures.add(HeadTextures.eye());
-        textures.add(HeadTextures.teeth());
-        textures.add(HeadTextures.tongue());
+        if (textured) {
+            HeadTextures paint = new HeadTextures(head, pos);
+            textures.add(paint.skin());
+            textures.add(HeadTextures.eye());
+            textures.add(HeadTextures.teeth());
+            textures.add(HeadTextures.tongue());
+        }
         Mesh mesh =
                 new Mesh(
                         pos,

@@ -1,0 +1,90 @@
+package org.mobiface.cli;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.mobiface.bench.StartupMeasure;
+import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.script.Script;
+import org.mobiface.core.script.ScriptParser;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code mobiface bench startup}: the whole-process time of {@code mobiface timeline} through the
+ * launcher, as a ratio to FreeTTS's own cold start (allocate kevin16, speak the same words) in the
+ * same run.
+ */
+@Command(
+        name = "startup",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Times 'mobiface timeline' as a user runs it (the launcher, a fresh JVM) against"
+                    + " FreeTTS's own cold start: a fresh JVM that allocates kevin16 and speaks"
+                    + " the same words, nothing of mobiface. The processes take turns; medians and"
+                    + " ratios to the FreeTTS baseline, as Markdown.",
+            "--launcher times another build's launcher (e.g. a copy of main's) against the same"
+                    + " baseline, for a before and after."
+        })
+final class BenchStartupCommand implements Callable<Integer> {
+    @Option(
+            names = "--runs",
+            defaultValue = "7",
+            description = "Measured rounds (median reported; default ${DEFAULT-VALUE}).")
+    int runs;
+
+    @Option(
+            names = "--launcher",
+            paramLabel = "FILE",
+            description = "The mobiface launcher to time (default: this build's ./mobiface).")
+    Path launcher;
+
+    @Option(
+            names = "--script",
+            paramLabel = "FILE",
+            description = "Script to speak (default: examples/paper.xml).")
+    Path script;
+
+    @Override
+    public Integer call() throws Exception {
+        if (runs < 1 || runs > 100) {
+            throw InvalidInputException.inField("command line", "--runs", "expected 1 to 100");
+        }
+        Path sample = script != null ? script : Main.home().resolve("examples/paper.xml");
+        Script parsed = ScriptParser.parse(sample.toString(), Files.readAllBytes(sample));
+        Path run = launcher != null ? launcher : Main.home().resolve("mobiface");
+        if (!Files.isExecutable(run)) {
+            throw InvalidInputException.inField(run.toString(), "--launcher", "not executable");
+        }
+        String java = Paths.get(System.getProperty("java.home"), "bin", "java").toString();
+        String jar = Main.home().resolve("target/mobiface.jar").toString();
+        String s = sample.toAbsolutePath().toString();
+        String l = run.toAbsolutePath().toString();
+        List<String> names =
+                Arrays.asList(
+                        "FreeTTS cold start (allocate kevin16, speak), the baseline",
+                        "`mobiface timeline SCRIPT -q -o /dev/null` (JSON, mouth measured)",
+                        "`mobiface timeline SCRIPT -q --format tsv -o /dev/null`");
+        List<List<String>> commands = new ArrayList<>();
+        commands.add(StartupMeasure.freettsColdStart(java, jar, parsed.spokenText()));
+        commands.add(Arrays.asList(l, "timeline", s, "-q", "-o", "/dev/null"));
+        commands.add(Arrays.asList(l, "timeline", s, "-q", "--format", "tsv", "-o", "/dev/null"));
+        StartupMeasure.Result r = StartupMeasure.measure(names, commands, runs);
+
+        BenchCommand.PrintFormat out = new BenchCommand.PrintFormat();
+        out.line("| process | first run (s) | median of %d (s) | ÷ FreeTTS cold start |", runs);
+        out.line("|---|---|---|---|");
+        for (int c = 0; c < names.size(); c++) {
+            out.line(
+                    "| %s | %.3f | %.3f | %.2f |",
+                    names.get(c), r.firstRun[c], r.median(c), r.ratio(c));
+        }
+        out.line("");
+        out.line("launcher %s, script %s", l, s);
+        return 0;
+    }
+}
