@@ -40,8 +40,10 @@ final class BenchStartupCommand implements Callable<Integer> {
     @Option(
             names = "--launcher",
             paramLabel = "FILE",
-            description = "The mobiface launcher to time (default: this build's ./mobiface).")
-    Path launcher;
+            description =
+                    "A mobiface launcher to time; repeat to time several builds in the same rounds"
+                            + " (default: this build's ./mobiface).")
+    List<Path> launchers;
 
     @Option(
             names = "--script",
@@ -56,23 +58,26 @@ final class BenchStartupCommand implements Callable<Integer> {
         }
         Path sample = script != null ? script : Main.home().resolve("examples/paper.xml");
         Script parsed = ScriptParser.parse(sample.toString(), Files.readAllBytes(sample));
-        Path run = launcher != null ? launcher : Main.home().resolve("mobiface");
-        if (!Files.isExecutable(run)) {
-            throw InvalidInputException.inField(run.toString(), "--launcher", "not executable");
-        }
+        List<Path> runs0 =
+                launchers != null ? launchers : Arrays.asList(Main.home().resolve("mobiface"));
         String java = Paths.get(System.getProperty("java.home"), "bin", "java").toString();
         String jar = Main.home().resolve("target/mobiface.jar").toString();
         String s = sample.toAbsolutePath().toString();
-        String l = run.toAbsolutePath().toString();
-        List<String> names =
-                Arrays.asList(
-                        "FreeTTS cold start (allocate kevin16, speak), the baseline",
-                        "`mobiface timeline SCRIPT -q -o /dev/null` (JSON, mouth measured)",
-                        "`mobiface timeline SCRIPT -q --format tsv -o /dev/null`");
+        List<String> names = new ArrayList<>();
         List<List<String>> commands = new ArrayList<>();
+        names.add("FreeTTS cold start (allocate kevin16, speak), the baseline");
         commands.add(StartupMeasure.freettsColdStart(java, jar, parsed.spokenText()));
-        commands.add(Arrays.asList(l, "timeline", s, "-q", "-o", "/dev/null"));
-        commands.add(Arrays.asList(l, "timeline", s, "-q", "--format", "tsv", "-o", "/dev/null"));
+        for (Path run : runs0) {
+            if (!Files.isExecutable(run)) {
+                throw InvalidInputException.inField(run.toString(), "--launcher", "not executable");
+            }
+            String l = run.toAbsolutePath().toString();
+            names.add("`" + l + " timeline SCRIPT -q -o /dev/null` (JSON, mouth measured)");
+            commands.add(Arrays.asList(l, "timeline", s, "-q", "-o", "/dev/null"));
+            names.add("`" + l + " timeline SCRIPT -q --format tsv -o /dev/null`");
+            commands.add(
+                    Arrays.asList(l, "timeline", s, "-q", "--format", "tsv", "-o", "/dev/null"));
+        }
         StartupMeasure.Result r = StartupMeasure.measure(names, commands, runs);
 
         BenchCommand.PrintFormat out = new BenchCommand.PrintFormat();
@@ -84,7 +89,19 @@ final class BenchStartupCommand implements Callable<Integer> {
                     names.get(c), r.firstRun[c], r.median(c), r.ratio(c));
         }
         out.line("");
-        out.line("launcher %s, script %s", l, s);
+        out.line("script %s; load average at the end: %s", s, loadAverage());
         return 0;
+    }
+
+    private static String loadAverage() {
+        try {
+            return Files.readString(Paths.get("/proc/loadavg")).trim();
+        } catch (java.io.IOException e) {
+            return String.format(
+                    java.util.Locale.ROOT,
+                    "%.2f",
+                    java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                            .getSystemLoadAverage());
+        }
     }
 }

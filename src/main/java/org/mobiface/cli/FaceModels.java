@@ -18,7 +18,9 @@ import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.HeadBounds;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.emulator.DeviceProfile;
+import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.MouthPoints;
 
 /**
  * Which face model a command uses: a file the user names, or the default head. The default head is
@@ -61,13 +63,71 @@ final class FaceModels {
     }
 
     /**
-     * Starts {@link #defaultHeadGeometry()} on a daemon thread, so a command makes the head while
-     * its main thread speaks (FreeTTS's allocation and synthesis take about as long); {@code get()}
-     * waits for it and rethrows what it threw.
+     * The default head's mouth points ({@link MouthPoints}): what the timeline measures the mouth
+     * on. Made from the head once per build and kept beside the jar ({@code
+     * target/mouth-points.bin} for the launcher, like its class-data archive), keyed by the jar's
+     * size and time, so later processes read a few hundred bytes instead of generating the head.
+     * Run from classes (the tests), or where the jar's folder is not writable, the points are made
+     * in the process each time; a cache that cannot be read or written is never an error.
      */
-    static Supplier<MorphMesh> defaultHeadGeometryInBackground() {
-        FutureTask<MorphMesh> task = new FutureTask<>(FaceModels::defaultHeadGeometry);
-        Thread t = new Thread(task, "mobiface-default-head");
+    static MorphMesh defaultMouthPoints() {
+        Path jar = runningJar();
+        Path cache = jar == null ? null : jar.resolveSibling("mouth-points.bin");
+        String key = null;
+        if (cache != null) {
+            try {
+                key =
+                        jar.getFileName()
+                                + " "
+                                + Files.size(jar)
+                                + " "
+                                + Files.getLastModifiedTime(jar).toMillis();
+                if (Files.isRegularFile(cache)) {
+                    try (java.io.InputStream in = Files.newInputStream(cache)) {
+                        MorphMesh m = MouthPoints.read(in, key);
+                        if (m != null) {
+                            return m;
+                        }
+                    }
+                }
+            } catch (IOException e) {
+                key = null; // no cache this time
+            }
+        }
+        MorphMesh points = MouthPoints.of(defaultHeadGeometry());
+        if (key != null && Files.isWritable(cache.getParent())) {
+            String k = key;
+            try {
+                AtomicFiles.write(cache, o -> MouthPoints.write(points, k, o));
+            } catch (IOException e) {
+                // A cache that cannot be written is no cache: the next process makes them again.
+            }
+        }
+        return points;
+    }
+
+    /** The jar these classes run from, or null (classes on the class path). */
+    private static Path runningJar() {
+        try {
+            java.security.CodeSource src = FaceModels.class.getProtectionDomain().getCodeSource();
+            if (src == null) {
+                return null;
+            }
+            Path p = Paths.get(src.getLocation().toURI());
+            return Files.isRegularFile(p) && p.toString().endsWith(".jar") ? p : null;
+        } catch (java.net.URISyntaxException | RuntimeException e) {
+            return null;
+        }
+    }
+
+    /**
+     * Starts {@link #defaultMouthPoints()} on a daemon thread, so a command reads or makes them
+     * while its main thread speaks (FreeTTS's allocation and synthesis take about as long); {@code
+     * get()} waits for it and rethrows what it threw.
+     */
+    static Supplier<MorphMesh> defaultMouthPointsInBackground() {
+        FutureTask<MorphMesh> task = new FutureTask<>(FaceModels::defaultMouthPoints);
+        Thread t = new Thread(task, "mobiface-mouth-points");
         t.setDaemon(true);
         t.start();
         return () -> {
@@ -75,7 +135,7 @@ final class FaceModels {
                 return task.get();
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
-                throw new IllegalStateException("interrupted while making the default head", e);
+                throw new IllegalStateException("interrupted while making the mouth points", e);
             } catch (ExecutionException e) {
                 Throwable c = e.getCause();
                 if (c instanceof RuntimeException r) {

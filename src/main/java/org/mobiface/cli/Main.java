@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.speech.freetts.FreeTTSSynthesizer;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Spec;
@@ -57,7 +58,36 @@ public final class Main implements Runnable {
     }
 
     public static void main(String[] args) {
+        preallocateVoice(args);
         System.exit(run(args));
+    }
+
+    /** The commands that speak a script with FreeTTS unless told otherwise. */
+    private static final List<String> SPEAKING =
+            Arrays.asList("timeline", "say", "render", "export");
+
+    /**
+     * Starts allocating FreeTTS's kevin16 while the command line, the script and the model are read
+     * ({@link FreeTTSSynthesizer#preallocate}), when the command speaks and nothing on its command
+     * line chooses another voice or a recording or asks for help. Only from {@code main}: a JVM
+     * that runs commands in-process (the tests) allocates as it always did.
+     */
+    static void preallocateVoice(String[] args) {
+        if (args.length < 2 || !SPEAKING.contains(args[0])) {
+            return;
+        }
+        for (String a : args) {
+            if (a.startsWith("--lang")
+                    || a.startsWith("--voice")
+                    || a.startsWith("--audio")
+                    || a.equals("--help")
+                    || a.equals("-h")
+                    || a.equals("--version")
+                    || a.equals("-V")) {
+                return;
+            }
+        }
+        FreeTTSSynthesizer.preallocate(FreeTTSSynthesizer.DEFAULT_VOICE);
     }
 
     /** Runs the command line and returns its exit code (tests call this). */

@@ -249,9 +249,10 @@ final class TimelineCommand implements Callable<Integer> {
             RhubarbWriter.checkDatFrameRate(datFrameRate);
         }
         progress(log, 0);
-        // The JSON's mouth is measured on the default head: make it while the voice speaks.
-        Supplier<MorphMesh> mouthHead =
-                chosen == Format.JSON ? FaceModels.defaultHeadGeometryInBackground() : null;
+        // The JSON's mouth is measured on the default head's lip points: read or make them while
+        // the voice speaks.
+        Supplier<MorphMesh> mouthPoints =
+                chosen == Format.JSON ? FaceModels.defaultMouthPointsInBackground() : null;
         MorphMesh model = null;
         RoleMapping mapping = models.mapping();
         TargetRoles roles = null;
@@ -303,7 +304,7 @@ final class TimelineCommand implements Callable<Integer> {
         switch (chosen) {
             case JSON -> {
                 TimelineWriter writer =
-                        new TimelineWriter(performance, fps, new MouthOfModel(mouthHead.get()));
+                        new TimelineWriter(performance, fps, new MouthOfModel(mouthPoints.get()));
                 if (model != null) {
                     List<String> names = new ArrayList<>();
                     for (MorphTarget t : model.targets()) {

@@ -7,6 +7,8 @@ import com.sun.speech.freetts.Voice;
 import com.sun.speech.freetts.en.us.cmu_us_kal.KevinVoiceDirectory;
 import java.util.ArrayDeque;
 import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.FutureTask;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.script.Script;
 import org.mobiface.core.script.ScriptBreak;
@@ -97,8 +99,11 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         if (voice != null) {
             return;
         }
-        Voice v = kevinVoice(voiceName);
-        v.allocate();
+        Voice v = Preallocated.take(voiceName);
+        if (v == null) {
+            v = kevinVoice(voiceName);
+            v.allocate();
+        }
         // Render audio on the calling thread: stop the output thread allocate() started and
         // leave the voice without a queue (Voice then outputs each utterance synchronously).
         if (v.getOutputQueue() != null) {
@@ -108,6 +113,65 @@ public final class FreeTTSSynthesizer implements Synthesizer {
         v.setAudioPlayer(player);
         v.getUtteranceProcessors().add(new UtteranceKeeper());
         voice = v;
+    }
+
+    /**
+     * Starts allocating a voice on a daemon thread, for a command that will speak with it: the next
+     * {@link #allocate()} of that voice, on any thread, takes it (waiting for it if need be)
+     * instead of allocating its own. FreeTTS's allocation (reading the lexicon and the voice's
+     * data, about half a second in a cold JVM) then overlaps whatever the command does before it
+     * speaks: parsing its command line and script, loading a model, opening GL. At most one voice
+     * waits; a voice nobody takes costs only its memory and the thread's work.
+     *
+     * @throws InvalidInputException if the voice is neither kevin16 nor kevin
+     */
+    public static void preallocate(String voiceName) {
+        new FreeTTSSynthesizer(voiceName); // checks the name
+        Preallocated.start(voiceName);
+    }
+
+    /** The one voice {@link #preallocate} made or is making. */
+    private static final class Preallocated {
+        private static String name;
+        private static FutureTask<Voice> task;
+
+        static synchronized void start(String voiceName) {
+            if (task != null) {
+                return;
+            }
+            name = voiceName;
+            task =
+                    new FutureTask<>(
+                            () -> {
+                                Voice v = kevinVoice(voiceName);
+                                v.allocate();
+                                return v;
+                            });
+            Thread t = new Thread(task, "mobiface-freetts-allocate");
+            t.setDaemon(true);
+            t.start();
+        }
+
+        /** The preallocated voice if it is this one (once), else null; a failure counts as none. */
+        static Voice take(String voiceName) {
+            FutureTask<Voice> mine;
+            synchronized (Preallocated.class) {
+                if (task == null || !voiceName.equals(name)) {
+                    return null;
+                }
+                mine = task;
+                task = null;
+                name = null;
+            }
+            try {
+                return mine.get();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return null;
+            } catch (ExecutionException e) {
+                return null; // allocate on the caller's thread instead, where the error shows
+            }
+        }
     }
 
     /**
