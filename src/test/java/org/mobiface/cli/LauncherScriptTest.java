@@ -111,7 +111,8 @@ class LauncherScriptTest {
         assertEquals(2, first.calls().size(), first.calls().toString());
         assertEquals("mvn -B -q -DskipTests package", first.calls().get(0));
         assertTrue(
-                first.calls().get(1).startsWith("java -Dmobiface.home=" + project)
+                first.calls().get(1).startsWith("java ")
+                        && first.calls().get(1).contains(" -Dmobiface.home=" + project + " ")
                         && first.calls().get(1).endsWith("-jar " + jar() + " timeline --text Hi."),
                 first.calls().get(1));
         assertTrue(first.stderr().contains("building (first use or sources changed)"));
@@ -126,6 +127,61 @@ class LauncherScriptTest {
                 FileTime.from(Instant.now().plusSeconds(120)));
         Run changed = launch(Map.of(), "timeline", "--text", "Hi.");
         assertTrue(changed.calls().get(0).startsWith("mvn "), "a changed source rebuilds");
+    }
+
+    /**
+     * The class-data archive: the first run after a build dumps one (to a temporary name, renamed
+     * only when the run succeeded), later runs map it, a newer jar makes a new one, help runs and
+     * MOBIFACE_CDS=0 neither dump nor map, and the JVM's messages are sent to stderr.
+     */
+    @Test
+    void theFirstRunAfterABuildMakesTheClassDataArchiveAndLaterRunsUseIt() throws Exception {
+        Files.createDirectories(jar().getParent());
+        Files.writeString(jar(), "");
+        Files.setLastModifiedTime(jar(), FileTime.from(Instant.now().plusSeconds(60)));
+        // java: write the archive named by -XX:ArchiveClassesAtExit (exit 3 when STUB_FAIL).
+        stub(
+                "java",
+                "for a in \"$@\"; do case \"$a\" in -XX:ArchiveClassesAtExit=*)"
+                        + " echo jsa > \"${a#*=}\" ;; esac; done\n"
+                        + "[ -n \"${STUB_FAIL:-}\" ] && exit 3\n");
+        Path archive = project.resolve("target/mobiface.jsa");
+
+        Run failed = launch(Map.of("STUB_FAIL", "1"), "timeline", "--text", "Hi.");
+        assertEquals(3, failed.exitCode(), "the command's exit code passes through");
+        assertFalse(Files.exists(archive), "a failed run keeps no archive");
+        assertEquals(
+                List.of("mobiface.jar"),
+                Files.list(jar().getParent()).map(p -> p.getFileName().toString()).toList(),
+                "nor a temporary file");
+
+        Run help = launch(Map.of(), "timeline", "--help");
+        assertFalse(help.calls().get(0).contains("-XX:"), help.calls().toString());
+        assertFalse(Files.exists(archive), "a help run makes no archive");
+
+        Run first = launch(Map.of(), "timeline", "--text", "Hi.");
+        assertEquals(0, first.exitCode(), first.stderr());
+        assertTrue(
+                first.calls().get(0).contains(" -XX:ArchiveClassesAtExit=" + archive + "."),
+                first.calls().toString());
+        assertTrue(first.calls().get(0).contains(" -Xlog:disable -Xlog:all=error:stderr "));
+        assertTrue(Files.exists(archive), "the first run's archive is kept");
+
+        Files.setLastModifiedTime(archive, FileTime.from(Instant.now().plusSeconds(120)));
+        Run second = launch(Map.of(), "timeline", "--text", "Hi.");
+        assertTrue(
+                second.calls().get(0).contains(" -XX:SharedArchiveFile=" + archive + " "),
+                second.calls().toString());
+        assertFalse(second.calls().get(0).contains("ArchiveClassesAtExit"));
+
+        Files.setLastModifiedTime(jar(), FileTime.from(Instant.now().plusSeconds(180)));
+        Run rebuilt = launch(Map.of(), "timeline", "--text", "Hi.");
+        assertTrue(
+                rebuilt.calls().get(0).contains("-XX:ArchiveClassesAtExit="),
+                "a newer jar makes a new archive: " + rebuilt.calls());
+
+        Run off = launch(Map.of("MOBIFACE_CDS", "0"), "timeline", "--text", "Hi.");
+        assertFalse(off.calls().get(0).contains("-XX:"), off.calls().toString());
     }
 
     @Test
