@@ -27,8 +27,9 @@ import picocli.CommandLine.Option;
                     + " FreeTTS's own cold start: a fresh JVM that allocates kevin16 and speaks"
                     + " the same words, nothing of mobiface. The processes take turns; medians and"
                     + " ratios to the FreeTTS baseline, as Markdown.",
-            "--launcher times another build's launcher (e.g. a copy of main's) against the same"
-                    + " baseline, for a before and after."
+            "With --launcher, another build's launcher (a copy of main's, say) is timed against the"
+                    + " same baseline in the same rounds, for a before and after; repeat it to"
+                    + " time several."
         })
 final class BenchStartupCommand implements Callable<Integer> {
     @Option(

@@ -73,8 +73,15 @@ public final class Main implements Runnable {
      * that runs commands in-process (the tests) allocates as it always did.
      */
     static void preallocateVoice(String[] args) {
+        if (speaksWithKevin16(args)) {
+            FreeTTSSynthesizer.preallocate(FreeTTSSynthesizer.DEFAULT_VOICE);
+        }
+    }
+
+    /** Whether a command line will speak with FreeTTS's kevin16, as far as it shows. */
+    static boolean speaksWithKevin16(String... args) {
         if (args.length < 2 || !SPEAKING.contains(args[0])) {
-            return;
+            return false;
         }
         for (String a : args) {
             if (a.startsWith("--lang")
@@ -84,10 +91,10 @@ public final class Main implements Runnable {
                     || a.equals("-h")
                     || a.equals("--version")
                     || a.equals("-V")) {
-                return;
+                return false;
             }
         }
-        FreeTTSSynthesizer.preallocate(FreeTTSSynthesizer.DEFAULT_VOICE);
+        return true;
     }
 
     /** Runs the command line and returns its exit code (tests call this). */
