@@ -40,6 +40,7 @@ import picocli.CommandLine.Option;
             BenchCommand.Blend.class,
             BenchCommand.Render.class,
             BenchLodCommand.class,
+            BenchContactsCommand.class,
             BenchExportCommand.class,
             BenchLanguagesCommand.class,
             BenchStartupCommand.class

@@ -169,17 +169,14 @@ final class RenderCommand implements Callable<Integer> {
                                 w,
                                 h,
                                 0.0,
-                                profile.blending() == DeviceProfile.Blending.FIXED);
+                                profile.blending() == DeviceProfile.Blending.FIXED,
+                                deviceOptions.framing());
                 VideoEncoder video =
                         ffmpeg ? new VideoEncoder(output, w, h, fps, wavForVideo) : null) {
             if (glInfo) {
                 for (String line : renderer.glInfo().lines()) {
                     System.err.println("mobiface: render: " + line);
                 }
-            }
-            float[] framing = FaceModels.framing(models.model, model);
-            if (framing != null) {
-                renderer.frameOn(framing);
             }
             float[] modelWeights = new float[rig.targetCount()];
             BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);

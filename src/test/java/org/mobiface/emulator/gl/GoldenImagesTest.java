@@ -26,6 +26,7 @@ import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.render.Framing;
 
 /**
  * Golden images of the default head, per renderer (es1, es2) at 240x320, frontal: neutral, viseme2
@@ -46,9 +47,10 @@ import org.mobiface.core.mesh.MorphMesh;
  *       the whole-image figures would dilute (a mouth that opened, an eye that closed) fails.
  * </ul>
  *
- * Measured here (Mesa 22.3.6 llvmpipe): the ES 1.1 and ES 2.0 frames of one pose differ by MAE
- * 0.4-0.7, 38 dB, IoU 0.99, worst tile 7; neutral against viseme2 by MAE 3-4, 24 dB, worst tile
- * 105; neutral against joy by MAE 0.4-0.6, 35 dB, IoU 1.0, worst tile 25. {@link
+ * Measured here (Mesa 22.3.6 llvmpipe, the face framing that render uses): the ES 1.1 and ES 2.0
+ * frames of one pose differ by a worst tile of 6.8 (neutral), 9.0 (viseme2) and 12.0 (joy);
+ * different poses by at least 33.6 (joy against neutral; viseme2 against either about 94). With the
+ * older head framing the figures were 7 against 25, and the bar was 10. {@link
  * #theToleranceIsLooseForRenderingAndTightForPoses} keeps the bar between the two.
  *
  * <p>Regenerate after an intended change of the head or the renderers with {@code xvfb-run -a mvn
@@ -62,7 +64,7 @@ class GoldenImagesTest {
     static final double MAX_CHANNEL_MAE = 2.0;
     static final double MIN_PSNR = 30.0;
     static final double MIN_IOU = 0.98;
-    static final double MAX_TILE_MAE = 10.0;
+    static final double MAX_TILE_MAE = 18.0;
     static final int TILE = 16;
 
     private static final int W = 240;
@@ -80,7 +82,9 @@ class GoldenImagesTest {
     static void open() {
         head = DefaultHead.generate();
         for (GlApi api : APIS) {
-            RENDERERS.put(api, OffscreenRenderer.open(head, api, W, H, 0));
+            RENDERERS.put(
+                    api,
+                    OffscreenRenderer.open(head, api, W, H, 0, api != GlApi.ES2, Framing.FACE));
         }
     }
 
