@@ -7,7 +7,6 @@ import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.script.Script;
@@ -105,16 +104,7 @@ public final class PipelineMeasure {
                                     "-q",
                                     "-o",
                                     "/dev/null"));
-            long t0 = System.nanoTime();
-            Process proc =
-                    new ProcessBuilder(cmd)
-                            .redirectOutput(ProcessBuilder.Redirect.DISCARD)
-                            .redirectError(ProcessBuilder.Redirect.INHERIT)
-                            .start();
-            if (!proc.waitFor(2, TimeUnit.MINUTES) || proc.exitValue() != 0) {
-                throw new IllegalStateException("mobiface timeline failed in the benchmark");
-            }
-            times[i] = (System.nanoTime() - t0) / 1e9;
+            times[i] = StartupMeasure.seconds(cmd);
         }
         return times;
     }

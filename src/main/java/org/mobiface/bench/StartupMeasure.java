@@ -50,13 +50,13 @@ public final class StartupMeasure {
         int n = commands.size();
         double[] first = new double[n];
         for (int c = 0; c < n; c++) {
-            first[c] = time(commands.get(c));
+            first[c] = seconds(commands.get(c));
         }
         double[][] runs = new double[n][rounds];
         for (int r = 0; r < rounds; r++) {
             for (int j = 0; j < n; j++) {
                 int c = (r + j) % n; // rotate who goes first
-                runs[c][r] = time(commands.get(c));
+                runs[c][r] = seconds(commands.get(c));
             }
         }
         return new Result(new ArrayList<>(names), first, runs);
@@ -70,7 +70,8 @@ public final class StartupMeasure {
         return cmd;
     }
 
-    private static double time(List<String> cmd) throws IOException, InterruptedException {
+    /** Wall time of one run of the process, its output discarded; it must exit with 0. */
+    static double seconds(List<String> cmd) throws IOException, InterruptedException {
         long t0 = System.nanoTime();
         Process p =
                 new ProcessBuilder(cmd)

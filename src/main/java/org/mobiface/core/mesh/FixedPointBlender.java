@@ -48,10 +48,9 @@ public final class FixedPointBlender {
     private final int[] baseNormals;
     private final int[] runStart;
     private final int[] runOffset;
-    private final int[] runDelta;
     private final int[] runLength;
-    private final int[] positionDeltas;
-    private final int[] normalDeltas;
+    private final int[][] positionDeltas;
+    private final int[][] normalDeltas;
     private final ActiveTargets active;
     private int[] scratchPositions;
     private int[] scratchNormals;
@@ -75,10 +74,9 @@ public final class FixedPointBlender {
         this.baseNormals = toFixedThenShift(mesh.base().normalsView(), normalBits);
         this.runStart = sparse.runStart;
         this.runOffset = sparse.runOffset;
-        this.runDelta = sparse.runDelta;
         this.runLength = sparse.runLength;
-        this.positionDeltas = toFixed(sparse.positionDeltas, ps);
-        this.normalDeltas = toFixed(sparse.normalDeltas, ns);
+        this.positionDeltas = sparse.atOutput(toFixed(sparse.positionDeltas, ps));
+        this.normalDeltas = sparse.atOutput(toFixed(sparse.normalDeltas, ns));
         this.active = new ActiveTargets(sparse.targetCount(), maxActiveTargets);
     }
 
@@ -104,32 +102,12 @@ public final class FixedPointBlender {
     public void blend(float[] weights, int[] outPositions, int[] outNormals) {
         active.select(weights);
         System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        if (outNormals == null) {
-            addDeltas(positionDeltas, outPositions);
-        } else {
-            System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-            addBothDeltas(outPositions, outNormals);
-            dropGuardBits(outNormals, baseNormals.length, normalBits);
-        }
+        addDeltas(positionDeltas, outPositions);
         dropGuardBits(outPositions, basePositions.length, positionBits);
-    }
-
-    /** Both attributes in one walk of the runs: half the loop overhead on short runs. */
-    private void addBothDeltas(int[] outPositions, int[] outNormals) {
-        int[] pd = positionDeltas;
-        int[] nd = normalDeltas;
-        for (int a = 0; a < active.count; a++) {
-            int t = active.index[a];
-            long w = weight(active.weight[a]);
-            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
-                int o = runOffset[r];
-                int k = runDelta[r];
-                int n = runLength[r];
-                for (int i = 0; i < n; i++) {
-                    outPositions[o + i] += (int) ((w * pd[k + i] + 0x8000L) >> 16);
-                    outNormals[o + i] += (int) ((w * nd[k + i] + 0x8000L) >> 16);
-                }
-            }
+        if (outNormals != null) {
+            System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
+            addDeltas(normalDeltas, outNormals);
+            dropGuardBits(outNormals, baseNormals.length, normalBits);
         }
     }
 
@@ -160,19 +138,35 @@ public final class FixedPointBlender {
         ((Buffer) out).position(p0);
     }
 
-    private void addDeltas(int[] deltas, int[] out) {
+    /**
+     * A += round(W·D / 65536) run by run, one index for output and deltas (see SparseTargets), in
+     * int arithmetic only: {@link #product} is the 64-bit rounding exactly, in a form C2
+     * vectorises.
+     */
+    private void addDeltas(int[][] deltas, int[] out) {
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
-            long w = weight(active.weight[a]);
+            int w = weight(active.weight[a]);
+            int[] d = deltas[t];
             for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
-                int o = runOffset[r];
-                int k = runDelta[r];
-                int n = runLength[r];
-                for (int i = 0; i < n; i++) {
-                    out[o + i] += (int) ((w * deltas[k + i] + 0x8000L) >> 16);
+                for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                    out[i] += product(w, d[i]);
                 }
             }
         }
+    }
+
+    /**
+     * {@code (int) ((w·(long) d + 0x8000) >> 16)}, the 16.16 product rounded halves up, for |w| ≤
+     * 2^16 and |d| < 2^30, with 32-bit ints only. Split d = h·2^16 + m·2^8 + l (m and l bytes,
+     * unsigned; h = d >> 16 carries the sign); then ⌊(w·d + 2^15) / 2^16⌋ = w·h + ⌊(w·m + ⌊(w·l +
+     * 2^15) / 2^8⌋) / 2^8⌋, since an integer multiple of the divisor comes out of a floor whole.
+     * Every term stays below 2^30 in magnitude. A 32×32→64 multiply is what a handset's ARM does in
+     * one instruction; the JIT on this JVM cannot vectorise the long one, but it does this.
+     */
+    static int product(int w, int d) {
+        int low = (w * (d & 0xff) + 0x8000) >> 8;
+        return w * (d >> 16) + ((w * ((d >> 8) & 0xff) + low) >> 8);
     }
 
     /** R = round(A / 2^bits), halves up (arithmetic shift floors). */
@@ -204,7 +198,7 @@ public final class FixedPointBlender {
     }
 
     /** The weight in 16.16, clamped to [−1,1] so the constructor's range check holds. */
-    private static long weight(float w) {
+    private static int weight(float w) {
         return FixedPoint.toFixed(Math.max(-1f, Math.min(1f, w)));
     }
 

@@ -28,6 +28,8 @@ public final class FloatBlender {
     private final float[] basePositions;
     private final float[] baseNormals;
     private final SparseTargets targets;
+    private final float[][] positionDeltas;
+    private final float[][] normalDeltas;
     private final ActiveTargets active;
 
     /** A blender visiting every target with a non-negligible weight. */
@@ -47,6 +49,8 @@ public final class FloatBlender {
         this.basePositions = mesh.base().positions();
         this.baseNormals = mesh.base().normals();
         this.targets = new SparseTargets(mesh.targets(), onlyVertices);
+        this.positionDeltas = targets.atOutput(targets.positionDeltas);
+        this.normalDeltas = targets.atOutput(targets.normalDeltas);
         this.active = new ActiveTargets(targets.targetCount(), maxActiveTargets);
     }
 
@@ -76,51 +80,25 @@ public final class FloatBlender {
     public void blend(float[] weights, float[] outPositions, float[] outNormals) {
         active.select(weights);
         System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        if (outNormals == null) {
-            addDeltas(targets.positionDeltas, outPositions);
-            return;
-        }
-        System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-        addBothDeltas(outPositions, outNormals);
-    }
-
-    /** Both attributes in one walk of the runs: half the loop overhead on short runs. */
-    private void addBothDeltas(float[] outPositions, float[] outNormals) {
-        int[] runStart = targets.runStart;
-        int[] runOffset = targets.runOffset;
-        int[] runDelta = targets.runDelta;
-        int[] runLength = targets.runLength;
-        float[] pd = targets.positionDeltas;
-        float[] nd = targets.normalDeltas;
-        for (int a = 0; a < active.count; a++) {
-            int t = active.index[a];
-            float w = active.weight[a];
-            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
-                int o = runOffset[r];
-                int k = runDelta[r];
-                int n = runLength[r];
-                for (int i = 0; i < n; i++) {
-                    outPositions[o + i] += w * pd[k + i];
-                    outNormals[o + i] += w * nd[k + i];
-                }
-            }
+        addDeltas(positionDeltas, outPositions);
+        if (outNormals != null) {
+            System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
+            addDeltas(normalDeltas, outNormals);
         }
     }
 
-    private void addDeltas(float[] deltas, float[] out) {
+    /** The sparse sum, run by run; one index for output and deltas (see SparseTargets). */
+    private void addDeltas(float[][] deltas, float[] out) {
         int[] runStart = targets.runStart;
         int[] runOffset = targets.runOffset;
-        int[] runDelta = targets.runDelta;
         int[] runLength = targets.runLength;
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
             float w = active.weight[a];
+            float[] d = deltas[t];
             for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
-                int o = runOffset[r];
-                int k = runDelta[r];
-                int n = runLength[r];
-                for (int i = 0; i < n; i++) {
-                    out[o + i] += w * deltas[k + i];
+                for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                    out[i] += w * d[i];
                 }
             }
         }

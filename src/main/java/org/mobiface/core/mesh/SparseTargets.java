@@ -10,13 +10,14 @@ import java.util.List;
  *
  * <p>The blenders walk the entries as <em>runs</em>: maximal stretches of a target's entries whose
  * vertices are consecutive. Run {@code r} of target {@code t} ({@code runStart[t] <= r <
- * runStart[t+1]}) covers {@code runLength[r]} floats (3 per vertex) of the output from {@code
- * runOffset[r]} and the same number of delta components from {@code runDelta[r]}. A run's inner
- * loop is then {@code out[o+i] += w·d[k+i]}: two streams with no index to load, no bounds check the
- * JIT cannot hoist, and one the JIT vectorises; a target's deltas are read front to back. The
- * generated head's targets move regions whose vertices are numbered row by row, so runs are long
- * (about 60 vertices in the master, 2 to 8 at the handset levels). The sums are the same, in the
- * same order, as the vertex-by-vertex walk.
+ * runStart[t+1]}) covers {@code runLength[r]} components (3 per vertex) of the output from {@code
+ * runOffset[r]}. For the hot loop the blenders lay each target's deltas out at the output's own
+ * indices ({@link #atOutput}), so a run is {@code for i in run: out[i] += w·d[i]}: one index for
+ * both arrays, which HotSpot's C2 vectorises (with two different offsets into two arrays of one
+ * type it cannot rule out that they overlap, and stays scalar). The generated head's targets move
+ * regions whose vertices are numbered row by row, so runs are long (about 60 vertices in the
+ * master, 2 to 8 at the handset levels). The sums are the same, in the same order, as the
+ * vertex-by-vertex walk.
  *
  * <p>Immutable after construction (the arrays are not exposed outside the package).
  */
@@ -27,7 +28,6 @@ final class SparseTargets {
     final float[] normalDeltas;
     final int[] runStart;
     final int[] runOffset;
-    final int[] runDelta;
     final int[] runLength;
 
     SparseTargets(List<MorphTarget> targets) {
@@ -80,7 +80,6 @@ final class SparseTargets {
             runStart[t + 1] = runs;
         }
         runOffset = new int[runs];
-        runDelta = new int[runs];
         runLength = new int[runs];
         int r = -1;
         for (int t = 0; t < targets.size(); t++) {
@@ -88,11 +87,46 @@ final class SparseTargets {
                 if (e == start[t] || vertex3[e] != vertex3[e - 1] + 3) {
                     r++;
                     runOffset[r] = vertex3[e];
-                    runDelta[r] = 3 * e;
                 }
                 runLength[r] += 3;
             }
         }
+    }
+
+    /**
+     * Each target's packed deltas (3 per entry, like {@link #positionDeltas}) placed at the output
+     * indices of its vertices, zero between them, up to its last vertex. The cost is memory: per
+     * target, as many components as the output has up to that vertex (the default head's master, 30
+     * targets: about 7 MB for positions and normals; its 922-triangle level: 0.4 MB).
+     */
+    float[][] atOutput(float[] packed) {
+        float[][] out = new float[targetCount()][];
+        for (int t = 0; t < out.length; t++) {
+            float[] d = new float[extent(t)];
+            for (int e = start[t]; e < start[t + 1]; e++) {
+                System.arraycopy(packed, 3 * e, d, vertex3[e], 3);
+            }
+            out[t] = d;
+        }
+        return out;
+    }
+
+    /** {@link #atOutput(float[])} for the fixed-point blender's int deltas. */
+    int[][] atOutput(int[] packed) {
+        int[][] out = new int[targetCount()][];
+        for (int t = 0; t < out.length; t++) {
+            int[] d = new int[extent(t)];
+            for (int e = start[t]; e < start[t + 1]; e++) {
+                System.arraycopy(packed, 3 * e, d, vertex3[e], 3);
+            }
+            out[t] = d;
+        }
+        return out;
+    }
+
+    /** One past the last output component target t moves. */
+    private int extent(int t) {
+        return start[t + 1] == start[t] ? 0 : vertex3[start[t + 1] - 1] + 3;
     }
 
     private static boolean kept(int[] sortedOnly, int vertex) {
