@@ -15,12 +15,13 @@ import java.nio.IntBuffer;
  *
  * B is the base in 16.16 widened exactly by s extra fractional bits (so a vertex no active target
  * moves comes out as exactly the 16.16 base, frame after frame), D the sparse deltas converted with
- * 16+s fractional bits, both once, at construction; W_i is the weight in 16.16, each product uses a
- * 64-bit intermediate and is rounded (halves up, as {@link FixedPoint#mul}; a handset does it with
- * one 32×32→64 multiply), and the output array itself accumulates A before a last pass shifts it
- * down to 16.16. The guard bits s (0..8, {@link #guardBits()}) are the most the model's worst case
- * leaves room for: a head in metres gets 8. Without them every active target would add up to half a
- * step of rounding (25 targets at weight 1 on a 10 cm head missed the 10^−4-of-the-diagonal mark).
+ * 16+s fractional bits, both once, at construction; W_i is the weight in 16.16, each product is the
+ * 64-bit product rounded (halves up, as {@link FixedPoint#mul}; a handset does it with one 32×32→64
+ * multiply), computed exactly in 32-bit ints here ({@link #product}), and the output array itself
+ * accumulates A before a last pass shifts it down to 16.16. The guard bits s (0..8, {@link
+ * #guardBits()}) are the most the model's worst case leaves room for: a head in metres gets 8.
+ * Without them every active target would add up to half a step of rounding (25 targets at weight 1
+ * on a 10 cm head missed the 10^−4-of-the-diagonal mark).
  *
  * <p>Precision, in steps of 2^−16 model units, per coordinate against the exact result:
  *
