@@ -8,13 +8,18 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.FutureTask;
+import java.util.function.Supplier;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.app.LevelChoice;
 import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.head.HeadLevels;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.emulator.DeviceProfile;
+import org.mobiface.export.AtomicFiles;
 import org.mobiface.export.ModelFiles;
+import org.mobiface.export.MouthPoints;
 
 /**
  * Which face model a command uses: a file the user names, or the default head. The default head is
@@ -22,6 +27,7 @@ import org.mobiface.export.ModelFiles;
  */
 final class FaceModels {
     private static MorphMesh defaultHead;
+    private static MorphMesh untexturedHead;
 
     private FaceModels() {}
 
@@ -36,6 +42,110 @@ final class FaceModels {
             defaultHead = DefaultHead.generate();
         }
         return defaultHead;
+    }
+
+    /**
+     * The default head for measuring, never drawing (the timeline's mouth metrics): the cached head
+     * when a command already made it, else {@link DefaultHead#generateUntextured()} (the same
+     * arrays without the textures, half the work), made once.
+     */
+    static MorphMesh defaultHeadGeometry() {
+        synchronized (FaceModels.class) {
+            if (defaultHead != null) {
+                return defaultHead;
+            }
+            if (untexturedHead == null) {
+                untexturedHead = DefaultHead.generateUntextured();
+            }
+            return untexturedHead;
+        }
+    }
+
+    /**
+     * The default head's mouth points ({@link MouthPoints}): what the timeline measures the mouth
+     * on. Made from the head once per build and kept beside the jar ({@code
+     * target/mouth-points.bin} for the launcher, like its class-data archive), keyed by the jar's
+     * size and time, so later processes read a few hundred bytes instead of generating the head.
+     * Run from classes (the tests), or where the jar's folder is not writable, the points are made
+     * in the process each time; a cache that cannot be read or written is never an error.
+     */
+    static MorphMesh defaultMouthPoints() {
+        Path jar = runningJar();
+        Path cache = jar == null ? null : jar.resolveSibling("mouth-points.bin");
+        String key = null;
+        if (cache != null) {
+            try {
+                key =
+                        jar.getFileName()
+                                + " "
+                                + Files.size(jar)
+                                + " "
+                                + Files.getLastModifiedTime(jar).toMillis();
+                if (Files.isRegularFile(cache)) {
+                    try (java.io.InputStream in = Files.newInputStream(cache)) {
+                        MorphMesh m = MouthPoints.read(in, key);
+                        if (m != null) {
+                            return m;
+                        }
+                    }
+                }
+            } catch (IOException e) {
+                key = null; // no cache this time
+            }
+        }
+        MorphMesh points = MouthPoints.of(defaultHeadGeometry());
+        if (key != null && Files.isWritable(cache.getParent())) {
+            String k = key;
+            try {
+                AtomicFiles.write(cache, o -> MouthPoints.write(points, k, o));
+            } catch (IOException e) {
+                // A cache that cannot be written is no cache: the next process makes them again.
+            }
+        }
+        return points;
+    }
+
+    /** The jar these classes run from, or null (classes on the class path). */
+    private static Path runningJar() {
+        try {
+            java.security.CodeSource src = FaceModels.class.getProtectionDomain().getCodeSource();
+            if (src == null) {
+                return null;
+            }
+            Path p = Paths.get(src.getLocation().toURI());
+            return Files.isRegularFile(p) && p.toString().endsWith(".jar") ? p : null;
+        } catch (java.net.URISyntaxException | RuntimeException e) {
+            return null;
+        }
+    }
+
+    /**
+     * Starts {@link #defaultMouthPoints()} on a daemon thread, so a command reads or makes them
+     * while its main thread speaks (FreeTTS's allocation and synthesis take about as long); {@code
+     * get()} waits for it and rethrows what it threw.
+     */
+    static Supplier<MorphMesh> defaultMouthPointsInBackground() {
+        FutureTask<MorphMesh> task = new FutureTask<>(FaceModels::defaultMouthPoints);
+        Thread t = new Thread(task, "mobiface-mouth-points");
+        t.setDaemon(true);
+        t.start();
+        return () -> {
+            try {
+                return task.get();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("interrupted while making the mouth points", e);
+            } catch (ExecutionException e) {
+                Throwable c = e.getCause();
+                if (c instanceof RuntimeException r) {
+                    throw r;
+                }
+                if (c instanceof Error err) {
+                    throw err;
+                }
+                throw new IllegalStateException(c);
+            }
+        };
     }
 
     /** A model from a path, or the default head for null/"default". */

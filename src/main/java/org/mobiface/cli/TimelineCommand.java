@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.function.Supplier;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.mesh.MorphMesh;
@@ -248,6 +249,10 @@ final class TimelineCommand implements Callable<Integer> {
             RhubarbWriter.checkDatFrameRate(datFrameRate);
         }
         progress(log, 0);
+        // The JSON's mouth is measured on the default head's lip points: read or make them while
+        // the voice speaks.
+        Supplier<MorphMesh> mouthPoints =
+                chosen == Format.JSON ? FaceModels.defaultMouthPointsInBackground() : null;
         MorphMesh model = null;
         RoleMapping mapping = models.mapping();
         TargetRoles roles = null;
@@ -299,8 +304,7 @@ final class TimelineCommand implements Callable<Integer> {
         switch (chosen) {
             case JSON -> {
                 TimelineWriter writer =
-                        new TimelineWriter(
-                                performance, fps, new MouthOfModel(FaceModels.defaultHead()));
+                        new TimelineWriter(performance, fps, new MouthOfModel(mouthPoints.get()));
                 if (model != null) {
                     List<String> names = new ArrayList<>();
                     for (MorphTarget t : model.targets()) {

@@ -15,12 +15,13 @@ import java.nio.IntBuffer;
  *
  * B is the base in 16.16 widened exactly by s extra fractional bits (so a vertex no active target
  * moves comes out as exactly the 16.16 base, frame after frame), D the sparse deltas converted with
- * 16+s fractional bits, both once, at construction; W_i is the weight in 16.16, each product uses a
- * 64-bit intermediate and is rounded (halves up, as {@link FixedPoint#mul}; a handset does it with
- * one 32×32→64 multiply), and the output array itself accumulates A before a last pass shifts it
- * down to 16.16. The guard bits s (0..8, {@link #guardBits()}) are the most the model's worst case
- * leaves room for: a head in metres gets 8. Without them every active target would add up to half a
- * step of rounding (25 targets at weight 1 on a 10 cm head missed the 10^−4-of-the-diagonal mark).
+ * 16+s fractional bits, both once, at construction; W_i is the weight in 16.16, each product is the
+ * 64-bit product rounded (halves up, as {@link FixedPoint#mul}; a handset does it with one 32×32→64
+ * multiply), computed exactly in 32-bit ints here ({@link #product}), and the output array itself
+ * accumulates A before a last pass shifts it down to 16.16. The guard bits s (0..8, {@link
+ * #guardBits()}) are the most the model's worst case leaves room for: a head in metres gets 8.
+ * Without them every active target would add up to half a step of rounding (25 targets at weight 1
+ * on a 10 cm head missed the 10^−4-of-the-diagonal mark).
  *
  * <p>Precision, in steps of 2^−16 model units, per coordinate against the exact result:
  *
@@ -46,10 +47,11 @@ public final class FixedPointBlender {
     private final int normalBits;
     private final int[] basePositions;
     private final int[] baseNormals;
-    private final int[] start;
-    private final int[] vertex3;
-    private final int[] positionDeltas;
-    private final int[] normalDeltas;
+    private final int[] runStart;
+    private final int[] runOffset;
+    private final int[] runLength;
+    private final int[][] positionDeltas;
+    private final int[][] normalDeltas;
     private final ActiveTargets active;
     private int[] scratchPositions;
     private int[] scratchNormals;
@@ -71,10 +73,11 @@ public final class FixedPointBlender {
         float ns = Math.scalb(1f, 16 + normalBits);
         this.basePositions = toFixedThenShift(mesh.base().positionsView(), positionBits);
         this.baseNormals = toFixedThenShift(mesh.base().normalsView(), normalBits);
-        this.start = sparse.start;
-        this.vertex3 = sparse.vertex3;
-        this.positionDeltas = toFixed(sparse.positionDeltas, ps);
-        this.normalDeltas = toFixed(sparse.normalDeltas, ns);
+        this.runStart = sparse.runStart;
+        this.runOffset = sparse.runOffset;
+        this.runLength = sparse.runLength;
+        this.positionDeltas = sparse.atOutput(toFixed(sparse.positionDeltas, ps));
+        this.normalDeltas = sparse.atOutput(toFixed(sparse.normalDeltas, ns));
         this.active = new ActiveTargets(sparse.targetCount(), maxActiveTargets);
     }
 
@@ -136,18 +139,35 @@ public final class FixedPointBlender {
         ((Buffer) out).position(p0);
     }
 
-    private void addDeltas(int[] deltas, int[] out) {
+    /**
+     * A += round(W·D / 65536) run by run, one index for output and deltas (see SparseTargets), in
+     * int arithmetic only: {@link #product} is the 64-bit rounding exactly, in a form C2
+     * vectorises.
+     */
+    private void addDeltas(int[][] deltas, int[] out) {
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
-            long w = weight(active.weight[a]);
-            int end = start[t + 1];
-            for (int j = start[t], k = 3 * start[t]; j < end; j++, k += 3) {
-                int v = vertex3[j];
-                out[v] += (int) ((w * deltas[k] + 0x8000L) >> 16);
-                out[v + 1] += (int) ((w * deltas[k + 1] + 0x8000L) >> 16);
-                out[v + 2] += (int) ((w * deltas[k + 2] + 0x8000L) >> 16);
+            int w = weight(active.weight[a]);
+            int[] d = deltas[t];
+            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
+                for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                    out[i] += product(w, d[i]);
+                }
             }
         }
+    }
+
+    /**
+     * {@code (int) ((w·(long) d + 0x8000) >> 16)}, the 16.16 product rounded halves up, for |w| ≤
+     * 2^16 and |d| < 2^30, with 32-bit ints only. Split d = h·2^16 + m·2^8 + l (m and l bytes,
+     * unsigned; h = d >> 16 carries the sign); then ⌊(w·d + 2^15) / 2^16⌋ = w·h + ⌊(w·m + ⌊(w·l +
+     * 2^15) / 2^8⌋) / 2^8⌋, since an integer multiple of the divisor comes out of a floor whole.
+     * Every term stays below 2^30 in magnitude. A 32×32→64 multiply is what a handset's ARM does in
+     * one instruction; the JIT on this JVM cannot vectorise the long one, but it does this.
+     */
+    static int product(int w, int d) {
+        int low = (w * (d & 0xff) + 0x8000) >> 8;
+        return w * (d >> 16) + ((w * ((d >> 8) & 0xff) + low) >> 8);
     }
 
     /** R = round(A / 2^bits), halves up (arithmetic shift floors). */
@@ -179,7 +199,7 @@ public final class FixedPointBlender {
     }
 
     /** The weight in 16.16, clamped to [−1,1] so the constructor's range check holds. */
-    private static long weight(float w) {
+    private static int weight(float w) {
         return FixedPoint.toFixed(Math.max(-1f, Math.min(1f, w)));
     }
 

@@ -28,6 +28,8 @@ public final class FloatBlender {
     private final float[] basePositions;
     private final float[] baseNormals;
     private final SparseTargets targets;
+    private final float[][] positionDeltas;
+    private final float[][] normalDeltas;
     private final ActiveTargets active;
 
     /** A blender visiting every target with a non-negligible weight. */
@@ -47,6 +49,8 @@ public final class FloatBlender {
         this.basePositions = mesh.base().positions();
         this.baseNormals = mesh.base().normals();
         this.targets = new SparseTargets(mesh.targets(), onlyVertices);
+        this.positionDeltas = targets.atOutput(targets.positionDeltas);
+        this.normalDeltas = targets.atOutput(targets.normalDeltas);
         this.active = new ActiveTargets(targets.targetCount(), maxActiveTargets);
     }
 
@@ -76,25 +80,26 @@ public final class FloatBlender {
     public void blend(float[] weights, float[] outPositions, float[] outNormals) {
         active.select(weights);
         System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        addDeltas(targets.positionDeltas, outPositions);
+        addDeltas(positionDeltas, outPositions);
         if (outNormals != null) {
             System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-            addDeltas(targets.normalDeltas, outNormals);
+            addDeltas(normalDeltas, outNormals);
         }
     }
 
-    private void addDeltas(float[] deltas, float[] out) {
-        int[] start = targets.start;
-        int[] vertex3 = targets.vertex3;
+    /** The sparse sum, run by run; one index for output and deltas (see SparseTargets). */
+    private void addDeltas(float[][] deltas, float[] out) {
+        int[] runStart = targets.runStart;
+        int[] runOffset = targets.runOffset;
+        int[] runLength = targets.runLength;
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
             float w = active.weight[a];
-            int end = start[t + 1];
-            for (int j = start[t], k = 3 * start[t]; j < end; j++, k += 3) {
-                int v = vertex3[j];
-                out[v] += w * deltas[k];
-                out[v + 1] += w * deltas[k + 1];
-                out[v + 2] += w * deltas[k + 2];
+            float[] d = deltas[t];
+            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
+                for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                    out[i] += w * d[i];
+                }
             }
         }
     }
