@@ -4,6 +4,7 @@ import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
 import java.util.Iterator;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
@@ -34,6 +35,7 @@ public final class ImageTextures implements TextureCodec {
 
     @Override
     public TextureImage decode(String name, byte[] data) {
+        boolean lossyWebp = checkWebpContainer(name, data);
         try (ImageInputStream in = new BoundedImageInput(data)) {
             Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
             if (!readers.hasNext()) {
@@ -60,6 +62,7 @@ public final class ImageTextures implements TextureCodec {
                                     + " pixels exceeds the limit of "
                                     + ModelLimits.MAX_TEXTURE_PIXELS);
                 }
+                checkHeap(name, w, h, lossyWebp);
                 BufferedImage img = reader.read(0);
                 int[] argb = img.getRGB(0, 0, w, h, null, 0, w);
                 return new TextureImage(name, w, h, argb);
@@ -79,6 +82,105 @@ public final class ImageTextures implements TextureCodec {
                             name, "corrupt image (" + e.getClass().getSimpleName() + ")")
                     .withCause(e);
         }
+    }
+
+    /**
+     * A WebP file's RIFF container must hold what it declares: the RIFF size and every chunk's size
+     * within the file. The WebP reader trusts them and allocates by them (a 37-byte file declaring
+     * a 2 GB VP8 chunk, found by {@code ImageTextureFuzzTest}, ran the heap out), so they are
+     * checked here first. Other formats pass through.
+     *
+     * @return true if the file holds a lossy (VP8) image
+     */
+    static boolean checkWebpContainer(String name, byte[] data) {
+        if (data.length < 12 || !ascii(data, 0, "RIFF") || !ascii(data, 8, "WEBP")) {
+            return false;
+        }
+        boolean lossy = false;
+        long riff = le32(data, 4) + 8;
+        if (riff > data.length) {
+            throw InvalidInputException.of(
+                    name,
+                    "truncated WebP: its RIFF header declares "
+                            + riff
+                            + " bytes, the file has "
+                            + data.length);
+        }
+        int at = 12;
+        while (at < riff) {
+            if (at + 8 > riff) {
+                throw InvalidInputException.of(
+                        name, "corrupt WebP: a chunk header is cut off at byte " + at);
+            }
+            long size = le32(data, at + 4);
+            if (size > riff - at - 8) {
+                throw InvalidInputException.of(
+                        name,
+                        "corrupt WebP: chunk '"
+                                + new String(data, at, 4, StandardCharsets.ISO_8859_1)
+                                + "' at byte "
+                                + at
+                                + " declares "
+                                + size
+                                + " bytes, "
+                                + (riff - at - 8)
+                                + " remain");
+            }
+            lossy |= ascii(data, at, "VP8 ");
+            at += 8 + (int) size + (int) (size & 1); // payloads are padded to an even length
+        }
+        return lossy;
+    }
+
+    /**
+     * Heap the decode takes per pixel: the image and its ARGB copy (8 bytes), and for a lossy WebP
+     * TwelveMonkeys' VP8 decoder, which keeps every macroblock's sub-blocks for the whole frame
+     * (measured 66 to 131 MB per megapixel, so 128 bytes a pixel).
+     */
+    static final int BYTES_PER_PIXEL = 8;
+
+    static final int LOSSY_WEBP_BYTES_PER_PIXEL = 128;
+
+    /** Refuses, in one line, an image this JVM's heap cannot decode, instead of running it out. */
+    private static void checkHeap(String name, int w, int h, boolean lossyWebp) {
+        long need = (long) w * h * (lossyWebp ? LOSSY_WEBP_BYTES_PER_PIXEL : BYTES_PER_PIXEL);
+        Runtime rt = Runtime.getRuntime();
+        long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
+        if (need > free) {
+            System.gc(); // garbage counts as used until collected; ask once before refusing
+            free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
+        }
+        if (need > free) {
+            throw InvalidInputException.of(
+                    name,
+                    "a "
+                            + w
+                            + "x"
+                            + h
+                            + (lossyWebp ? " lossy WebP" : " image")
+                            + " needs about "
+                            + (need >> 20)
+                            + " MB of heap to decode and "
+                            + (free >> 20)
+                            + " MB are free (raise -Xmx, or use a smaller texture"
+                            + (lossyWebp ? " or a PNG or lossless WebP)" : ")"));
+        }
+    }
+
+    private static boolean ascii(byte[] d, int at, String s) {
+        for (int i = 0; i < s.length(); i++) {
+            if (d[at + i] != s.charAt(i)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static long le32(byte[] d, int at) {
+        return (d[at] & 0xFFL)
+                | (d[at + 1] & 0xFFL) << 8
+                | (d[at + 2] & 0xFFL) << 16
+                | (d[at + 3] & 0xFFL) << 24;
     }
 
     @Override

@@ -55,4 +55,36 @@ class ImageTexturesTest {
                         () -> ImageTextures.INSTANCE.decode("big.png", out.toByteArray()));
         assertTrue(e.getMessage().contains("exceeds the limit"), e.getMessage());
     }
+
+    private static byte[] riff(int declaredRiff, String chunk, int declaredChunk, int payload) {
+        java.nio.ByteBuffer b =
+                java.nio.ByteBuffer.allocate(20 + payload).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        b.put("RIFF".getBytes(java.nio.charset.StandardCharsets.ISO_8859_1)).putInt(declaredRiff);
+        b.put("WEBP".getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        b.put(chunk.getBytes(java.nio.charset.StandardCharsets.ISO_8859_1)).putInt(declaredChunk);
+        return b.array();
+    }
+
+    @Test
+    void aWebpWhoseRiffHeaderPromisesMoreThanTheFileHoldsIsTruncated() {
+        InvalidInputException e =
+                assertThrows(
+                        InvalidInputException.class,
+                        () -> ImageTextures.INSTANCE.decode("t.webp", riff(500, "VP8 ", 4, 4)));
+        assertTrue(e.getMessage().contains("truncated WebP"), e.getMessage());
+        assertTrue(e.getMessage().contains("508 bytes, the file has 24"), e.getMessage());
+    }
+
+    @Test
+    void aWebpChunkLargerThanItsFileIsRefusedBeforeTheReaderAllocatesIt() {
+        InvalidInputException e =
+                assertThrows(
+                        InvalidInputException.class,
+                        () ->
+                                ImageTextures.INSTANCE.decode(
+                                        "t.webp", riff(16, "VP8 ", 0x78f998f6, 4)));
+        assertTrue(
+                e.getMessage().contains("chunk 'VP8 ' at byte 12 declares 2029623542 bytes"),
+                e.getMessage());
+    }
 }

@@ -48,6 +48,9 @@ public final class FuzzOne {
         LauncherDiscoveryRequest request =
                 LauncherDiscoveryRequestBuilder.request()
                         .selectors(selectMethod(test, method))
+                        // A fuzzing run is one long invocation: the @Timeout that catches a hang in
+                        // the regression run would end it (FuzzBudgetTest limits the process).
+                        .configurationParameter("junit.jupiter.execution.timeout.mode", "disabled")
                         .build();
         Launcher launcher = LauncherFactory.create();
         SummaryGeneratingListener summary = new SummaryGeneratingListener();
