@@ -133,11 +133,12 @@ public final class ImageTextures implements TextureCodec {
     }
 
     /**
-     * Heap the decode takes per pixel: the image and its ARGB copy (8 bytes), and for a lossy WebP
-     * TwelveMonkeys' VP8 decoder, which keeps every macroblock's sub-blocks for the whole frame
-     * (measured 66 to 131 MB per megapixel, so 128 bytes a pixel).
+     * Heap the decode takes per pixel: the decoded image, its ARGB copy and the {@link
+     * TextureImage}'s own copy (4 bytes each), and a decoder's working rows (about 4 more); for a
+     * lossy WebP, TwelveMonkeys' VP8 decoder keeps every macroblock's sub-blocks for the whole
+     * frame (measured 66 to 131 MB per megapixel, so 128 bytes a pixel).
      */
-    static final int BYTES_PER_PIXEL = 8;
+    static final int BYTES_PER_PIXEL = 16;
 
     static final int LOSSY_WEBP_BYTES_PER_PIXEL = 128;
 

@@ -28,6 +28,14 @@ public final class ReaderContract {
 
     /** Runs {@code read} and fails (throws) if it breaks the contract. */
     public static void holds(Read read) throws Exception {
+        holds(read, 0);
+    }
+
+    /**
+     * As above, allowing {@code extraCpuNanos} beyond the second: for a decoder whose work is
+     * linear in what the input declares, within the limits the reader enforces (an image's pixels).
+     */
+    public static void holds(Read read, long extraCpuNanos) throws Exception {
         long start = THREADS.getCurrentThreadCpuTime();
         try {
             read.run();
@@ -38,9 +46,13 @@ public final class ReaderContract {
             }
         }
         long cpu = THREADS.getCurrentThreadCpuTime() - start;
-        if (cpu > MAX_CPU_NANOS) {
+        if (cpu > MAX_CPU_NANOS + extraCpuNanos) {
             throw new AssertionError(
-                    "one input took " + cpu / 1_000_000 + " ms of CPU (limit 1 s)");
+                    "one input took "
+                            + cpu / 1_000_000
+                            + " ms of CPU (limit "
+                            + (MAX_CPU_NANOS + extraCpuNanos) / 1_000_000
+                            + " ms)");
         }
     }
 }
