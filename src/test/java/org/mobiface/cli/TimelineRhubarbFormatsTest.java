@@ -37,19 +37,19 @@ class TimelineRhubarbFormatsTest {
     private static CliProcess json;
     private static JsonNode cues;
 
+    /** {@code mobiface timeline --text TEXT OPTIONS...} in the test's folder. */
+    private static CliProcess timeline(String... options) throws IOException, InterruptedException {
+        String[] args = new String[options.length + 3];
+        args[0] = "timeline";
+        args[1] = "--text";
+        args[2] = TEXT;
+        System.arraycopy(options, 0, args, 3, options.length);
+        return CliProcess.run(dir, args);
+    }
+
     @BeforeAll
     static void speak() throws IOException, InterruptedException {
-        json =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "rhubarb",
-                        "--wav",
-                        "five.wav",
-                        "-q");
+        json = timeline("--format", "rhubarb", "--wav", "five.wav", "-q");
         assertEquals(0, json.exitCode, json.stderr);
         cues = JSON.readTree(json.stdout);
     }
@@ -105,7 +105,7 @@ class TimelineRhubarbFormatsTest {
 
     @Test
     void withoutWavTheSoundFileIsEmpty() throws IOException, InterruptedException {
-        CliProcess r = CliProcess.run(dir, "timeline", "--text", TEXT, "--format", "rhubarb", "-q");
+        CliProcess r = timeline("--format", "rhubarb", "-q");
         assertEquals(0, r.exitCode, r.stderr);
         assertEquals("", JSON.readTree(r.stdout).get("metadata").get("soundFile").asText());
         assertEquals(cues.get("mouthCues"), JSON.readTree(r.stdout).get("mouthCues"));
@@ -114,8 +114,7 @@ class TimelineRhubarbFormatsTest {
     @Test
     void tsvIsTimeTabShapeWithoutHeaderEndingWithTheClosedMouth()
             throws IOException, InterruptedException {
-        CliProcess r =
-                CliProcess.run(dir, "timeline", "--text", TEXT, "--format", "rhubarb-tsv", "-q");
+        CliProcess r = timeline("--format", "rhubarb-tsv", "-q");
         assertEquals(0, r.exitCode, r.stderr);
         String[] rows = r.out().split("\n");
         JsonNode mc = cues.get("mouthCues");
@@ -135,17 +134,7 @@ class TimelineRhubarbFormatsTest {
 
     @Test
     void xmlHoldsTheSameCues() throws Exception {
-        CliProcess r =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "-o",
-                        "five.xml",
-                        "--wav",
-                        "five.wav",
-                        "-q");
+        CliProcess r = timeline("-o", "five.xml", "--wav", "five.wav", "-q");
         assertEquals(0, r.exitCode, r.stderr);
         byte[] bytes = Files.readAllBytes(dir.resolve("five.xml"));
         assertTrue(
@@ -180,17 +169,7 @@ class TimelineRhubarbFormatsTest {
     @Test
     void mohoFrameNumbersAt24And30Fps() throws IOException, InterruptedException {
         for (int fps : new int[] {24, 30}) {
-            CliProcess r =
-                    CliProcess.run(
-                            dir,
-                            "timeline",
-                            "--text",
-                            TEXT,
-                            "--format",
-                            "moho",
-                            "--dat-frame-rate",
-                            "" + fps,
-                            "-q");
+            CliProcess r = timeline("--format", "moho", "--dat-frame-rate", "" + fps, "-q");
             assertEquals(0, r.exitCode, r.stderr);
             List<String> expected = new ArrayList<>();
             expected.add("MohoSwitch1");
@@ -214,16 +193,7 @@ class TimelineRhubarbFormatsTest {
             expected.add((end == last ? end + 1 : end) + " X");
             assertEquals(String.join("\n", expected) + "\n", r.out(), fps + " fps");
         }
-        CliProcess pb =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "-o",
-                        "five.dat",
-                        "--dat-use-preston-blair",
-                        "-q");
+        CliProcess pb = timeline("-o", "five.dat", "--dat-use-preston-blair", "-q");
         assertEquals(0, pb.exitCode, pb.stderr);
         String dat = Files.readString(dir.resolve("five.dat"));
         assertTrue(
@@ -231,16 +201,7 @@ class TimelineRhubarbFormatsTest {
                         && dat.contains(" MBP\n")
                         && dat.endsWith(" rest\n"),
                 dat);
-        CliProcess slow =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "moho",
-                        "--dat-frame-rate",
-                        "12");
+        CliProcess slow = timeline("--format", "moho", "--dat-frame-rate", "12");
         assertEquals(2, slow.exitCode);
         assertEquals(1, slow.errLines().size(), slow.stderr);
         assertTrue(slow.stderr.contains("--dat-frame-rate"), slow.stderr);
@@ -249,17 +210,7 @@ class TimelineRhubarbFormatsTest {
     @Test
     void oculus15MapsThroughThePrestonBlairTable() throws IOException, InterruptedException {
         CliProcess r =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "rhubarb",
-                        "--wav",
-                        "five.wav",
-                        "--visemes",
-                        "oculus15");
+                timeline("--format", "rhubarb", "--wav", "five.wav", "--visemes", "oculus15");
         assertEquals(0, r.exitCode, r.stderr);
         assertArrayEquals(json.stdout, r.stdout, "the same shapes as preston-blair");
         assertTrue(r.stderr.contains("oculus15 has no Rhubarb shapes"), r.stderr);
@@ -268,31 +219,11 @@ class TimelineRhubarbFormatsTest {
 
     @Test
     void extendedShapesSubsetReplacesTheRest() throws IOException, InterruptedException {
-        CliProcess r =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "rhubarb-tsv",
-                        "--extended-shapes",
-                        "",
-                        "-q");
+        CliProcess r = timeline("--format", "rhubarb-tsv", "--extended-shapes", "", "-q");
         assertEquals(0, r.exitCode, r.stderr);
         assertTrue(r.out().matches("(?s)([0-9.]+\t[A-F]\n)+"), r.out());
         assertTrue(r.out().endsWith("\tA\n"), "without X the closed mouth is A");
-        CliProcess g =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "rhubarb-tsv",
-                        "--extended-shapes",
-                        "G",
-                        "-q");
+        CliProcess g = timeline("--format", "rhubarb-tsv", "--extended-shapes", "G", "-q");
         assertTrue(
                 g.out().contains("\tG\n")
                         && !g.out().contains("\tX\n")
@@ -302,15 +233,7 @@ class TimelineRhubarbFormatsTest {
 
     @Test
     void machineReadableStatusIsOneJsonObjectPerLine() throws IOException, InterruptedException {
-        CliProcess r =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "rhubarb",
-                        "--machine-readable");
+        CliProcess r = timeline("--format", "rhubarb", "--machine-readable");
         assertEquals(0, r.exitCode, r.stderr);
         List<JsonNode> events = new ArrayList<>();
         for (String line : r.errLines()) {
@@ -334,16 +257,7 @@ class TimelineRhubarbFormatsTest {
         assertEquals(cues.get("mouthCues"), JSON.readTree(r.stdout).get("mouthCues"));
 
         CliProcess bad =
-                CliProcess.run(
-                        dir,
-                        "timeline",
-                        "--text",
-                        TEXT,
-                        "--format",
-                        "rhubarb",
-                        "--machine-readable",
-                        "--extended-shapes",
-                        "Q");
+                timeline("--format", "rhubarb", "--machine-readable", "--extended-shapes", "Q");
         assertEquals(2, bad.exitCode);
         List<String> lines = bad.errLines();
         JsonNode last = JSON.readTree(lines.get(lines.size() - 1));
@@ -354,10 +268,10 @@ class TimelineRhubarbFormatsTest {
 
     @Test
     void theFormatFollowsTheOutputExtension() throws IOException, InterruptedException {
-        CliProcess r = CliProcess.run(dir, "timeline", "--text", TEXT, "-o", "five.tsv", "-q");
+        CliProcess r = timeline("-o", "five.tsv", "-q");
         assertEquals(0, r.exitCode, r.stderr);
         assertTrue(Files.readString(dir.resolve("five.tsv")).startsWith("# mobiface viseme cues"));
-        CliProcess glb = CliProcess.run(dir, "timeline", "--text", TEXT, "-o", "five.glb");
+        CliProcess glb = timeline("-o", "five.glb");
         assertEquals(2, glb.exitCode);
         assertTrue(glb.stderr.contains("mobiface export"), glb.stderr);
         assertFalse(Files.exists(dir.resolve("five.glb")));

@@ -7,11 +7,11 @@ import com.sun.jna.Pointer;
 
 /**
  * The part of libespeak-ng's C API ({@code speak_lib.h}, the "old" API) that {@link
- * EspeakSynthesizer} calls, bound through JNA. Only this API can turn phoneme events on (espeak-ng
- * issue #1387); the constants are the header's. The library is global state: call it from one
- * thread.
+ * EspeakSynthesizer} calls (and the tests' espeak recordings), bound through JNA. Only this API can
+ * turn phoneme events on (espeak-ng issue #1387); the constants are the header's. The library is
+ * global state: call it from one thread.
  */
-interface EspeakLibrary extends Library {
+public interface EspeakLibrary extends Library {
     /**
      * {@code AUDIO_OUTPUT_SYNCHRONOUS}: samples go to the callback, synth calls return when done.
      */
@@ -75,6 +75,12 @@ interface EspeakLibrary extends Library {
     void espeak_SetSynthCallback(SynthCallback callback);
 
     int espeak_SetVoiceByName(String name);
+
+    /** {@code espeakRATE}: speaking rate in words per minute (espeak's default is 175). */
+    int PARAMETER_RATE = 1;
+
+    /** Sets a synthesis parameter; {@code relative} 0 sets the value itself. */
+    int espeak_SetParameter(int parameter, int value, int relative);
 
     int espeak_Synth(
             byte[] text,

@@ -64,19 +64,7 @@ public class MeshoptBenchmark {
             stream = NativeMeshopt.encodeVertices(data, count, stride);
         } else {
             int w = 317, h = 317;
-            int[] t = new int[6 * (w - 1) * (h - 1)];
-            int k = 0;
-            for (int y = 0; y + 1 < h; y++) {
-                for (int x = 0; x + 1 < w; x++) {
-                    int a = y * w + x, b = a + 1, c = a + w, d = c + 1;
-                    t[k++] = a;
-                    t[k++] = c;
-                    t[k++] = b;
-                    t[k++] = b;
-                    t[k++] = c;
-                    t[k++] = d;
-                }
-            }
+            int[] t = MeshoptDecoderTest.grid(w, h);
             count = t.length;
             stride = 4;
             stream = NativeMeshopt.encodeTriangles(t, w * h);

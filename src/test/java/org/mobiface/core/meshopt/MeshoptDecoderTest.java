@@ -67,10 +67,9 @@ class MeshoptDecoderTest {
         assertEquals(100, cases);
     }
 
-    /** Triangles of a grid in scan order (edge reuse), then shuffled, then random. */
-    private static int[] triangles(Random r, int kind, int w, int h) {
-        int n = 2 * (w - 1) * (h - 1);
-        int[] t = new int[3 * n];
+    /** The triangles of a w × h vertex grid in scan order, two per cell (edge reuse). */
+    static int[] grid(int w, int h) {
+        int[] t = new int[6 * (w - 1) * (h - 1)];
         int k = 0;
         for (int y = 0; y + 1 < h; y++) {
             for (int x = 0; x + 1 < w; x++) {
@@ -83,6 +82,13 @@ class MeshoptDecoderTest {
                 t[k++] = d;
             }
         }
+        return t;
+    }
+
+    /** Triangles of a grid in scan order (edge reuse), then shuffled, then random. */
+    private static int[] triangles(Random r, int kind, int w, int h) {
+        int n = 2 * (w - 1) * (h - 1);
+        int[] t = grid(w, h);
         if (kind >= 1) {
             for (int i = n - 1; i > 0; i--) {
                 int j = r.nextInt(i + 1);

@@ -1,13 +1,13 @@
 package org.mobiface.speech.recorded;
 
-import com.sun.jna.Callback;
-import com.sun.jna.Library;
 import com.sun.jna.Native;
+import com.sun.jna.NativeLong;
 import com.sun.jna.Pointer;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import org.mobiface.core.speech.TimedLabel;
+import org.mobiface.speech.espeak.EspeakLibrary;
 
 /**
  * Test recordings by another engine: espeak-ng (libespeak-ng1, loaded through JNA) speaks English
@@ -18,32 +18,6 @@ import org.mobiface.core.speech.TimedLabel;
  */
 final class EspeakRecorder {
     static final int RATE = 22050;
-
-    interface Lib extends Library {
-        int espeak_Initialize(int output, int bufLength, String path, int options);
-
-        void espeak_SetSynthCallback(SynthCallback cb);
-
-        int espeak_SetVoiceByName(String name);
-
-        int espeak_SetParameter(int parameter, int value, int relative);
-
-        int espeak_Synth(
-                byte[] text,
-                long size,
-                int position,
-                int positionType,
-                int endPosition,
-                int flags,
-                Pointer uniqueIdentifier,
-                Pointer userData);
-
-        int espeak_Synchronize();
-    }
-
-    interface SynthCallback extends Callback {
-        int invoke(Pointer wav, int numsamples, Pointer events);
-    }
 
     /** What espeak said: its samples, its phonemes (mnemonics) and words by start sample. */
     static final class Speech {
@@ -60,8 +34,8 @@ final class EspeakRecorder {
         }
     }
 
-    private static Lib lib;
-    private static SynthCallback callback; // strong reference: JNA must not lose it
+    private static EspeakLibrary lib;
+    private static EspeakLibrary.SynthCallback callback; // strong reference: JNA must not lose it
     private static short[] buffer;
     private static int length;
     private static final List<long[]> phoneStarts = new ArrayList<>();
@@ -83,8 +57,13 @@ final class EspeakRecorder {
         if (lib != null) {
             return;
         }
-        Lib l = Native.load("espeak-ng", Lib.class);
-        int rate = l.espeak_Initialize(2 /* SYNCHRONOUS */, 500, null, 1 /* PHONEME_EVENTS */);
+        EspeakLibrary l = Native.load("espeak-ng", EspeakLibrary.class);
+        int rate =
+                l.espeak_Initialize(
+                        EspeakLibrary.AUDIO_OUTPUT_SYNCHRONOUS,
+                        500,
+                        null,
+                        EspeakLibrary.INITIALIZE_PHONEME_EVENTS);
         if (rate != RATE) {
             throw new IllegalStateException("espeak-ng runs at " + rate + " Hz");
         }
@@ -97,20 +76,24 @@ final class EspeakRecorder {
                         length += n;
                     }
                     for (int k = 0; events != null; k++) {
-                        Pointer e = events.share(40L * k);
-                        int type = e.getInt(0);
-                        if (type == 0) {
+                        Pointer e = events.share((long) EspeakLibrary.EVENT_SIZE * k);
+                        int type = e.getInt(EspeakLibrary.EVENT_TYPE);
+                        if (type == EspeakLibrary.EVENT_LIST_TERMINATED) {
                             break;
                         }
-                        int sample = e.getInt(20);
-                        if (type == 7) { // espeakEVENT_PHONEME
-                            byte[] id = e.getByteArray(32, 8);
+                        int sample = e.getInt(EspeakLibrary.EVENT_SAMPLE);
+                        if (type == EspeakLibrary.EVENT_PHONEME) {
+                            byte[] id =
+                                    e.getByteArray(EspeakLibrary.EVENT_ID, EspeakLibrary.ID_LENGTH);
                             int len = 0;
-                            while (len < 8 && id[len] != 0) {
+                            while (len < EspeakLibrary.ID_LENGTH && id[len] != 0) {
                                 len++;
                             }
                             phoneNames.add(new String(id, 0, len, StandardCharsets.UTF_8));
-                            phoneStarts.add(new long[] {sample, e.getInt(8)});
+                            phoneStarts.add(
+                                    new long[] {
+                                        sample, e.getInt(EspeakLibrary.EVENT_TEXT_POSITION)
+                                    });
                         }
                     }
                     return 0;
@@ -137,10 +120,19 @@ final class EspeakRecorder {
         length = 0;
         phoneStarts.clear();
         phoneNames.clear();
-        lib.espeak_SetParameter(1 /* espeakRATE */, wordsPerMinute, 0);
+        lib.espeak_SetParameter(EspeakLibrary.PARAMETER_RATE, wordsPerMinute, 0);
         byte[] bytes = (text + "\0").getBytes(StandardCharsets.UTF_8);
-        int rc = lib.espeak_Synth(bytes, bytes.length, 0, 1, 0, 1 /* UTF8 */, null, null);
-        if (rc != 0) {
+        int rc =
+                lib.espeak_Synth(
+                        bytes,
+                        new NativeLong(bytes.length),
+                        0,
+                        EspeakLibrary.POS_CHARACTER,
+                        0,
+                        EspeakLibrary.CHARS_UTF8,
+                        null,
+                        null);
+        if (rc != EspeakLibrary.EE_OK) {
             throw new IllegalStateException("espeak_Synth failed: " + rc);
         }
         lib.espeak_Synchronize();

@@ -114,15 +114,7 @@ final class GroundTruth {
     GroundTruth stretched(double tempo, Path dir) throws IOException, InterruptedException {
         Path in = dir.resolve("in-" + tempo + ".wav");
         Path out = dir.resolve("out-" + tempo + ".wav");
-        Utterance u =
-                new Utterance(
-                        recording.sampleRate(),
-                        recording.samples(),
-                        List.of(),
-                        List.of(),
-                        List.of(),
-                        List.of(),
-                        List.of());
+        Utterance u = soundOnly();
         WavFiles.write(u, in);
         Process p =
                 new ProcessBuilder(
@@ -186,17 +178,21 @@ final class GroundTruth {
                 cmuPhones);
     }
 
+    /** The recording as an utterance with no labels: what WavFiles writes. */
+    private Utterance soundOnly() {
+        return new Utterance(
+                recording.sampleRate(),
+                recording.samples(),
+                List.of(),
+                List.of(),
+                List.of(),
+                List.of(),
+                List.of());
+    }
+
     /** The recording as WAV bytes. */
     byte[] wav() throws IOException {
-        Utterance u =
-                new Utterance(
-                        recording.sampleRate(),
-                        recording.samples(),
-                        List.of(),
-                        List.of(),
-                        List.of(),
-                        List.of(),
-                        List.of());
+        Utterance u = soundOnly();
         ByteArrayOutputStream b = new ByteArrayOutputStream();
         WavFiles.write(u, b);
         return b.toByteArray();
