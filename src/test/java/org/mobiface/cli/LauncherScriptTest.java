@@ -29,6 +29,12 @@ import org.junit.jupiter.api.io.TempDir;
  * naming the packages otherwise), and xvfb-run around exactly the commands that render.
  */
 class LauncherScriptTest {
+    /**
+     * How the launcher starts a virtual display: a free one, and {@code -noreset} so that Xvfb does
+     * not reset (hanging up on JOGL's probe) each time its last client disconnects.
+     */
+    private static final String XVFB = "xvfb-run -a -n \\d+ -s -screen 0 1280x1024x24 -noreset";
+
     @TempDir Path dir;
     private Path project;
     private Path bin;
@@ -205,9 +211,7 @@ class LauncherScriptTest {
                         .filter(c -> c.startsWith("xvfb-run "))
                         .findFirst()
                         .orElseThrow(() -> new AssertionError("no xvfb-run: " + render.calls()));
-        assertTrue(
-                xvfb.matches("xvfb-run -a -n \\d+ java .*-jar " + jar() + " render x.xml -o x.mp4"),
-                xvfb);
+        assertTrue(xvfb.matches(XVFB + " java .*-jar " + jar() + " render x.xml -o x.mp4"), xvfb);
         for (String[] args :
                 new String[][] {
                     {"model", "sheet", "-o", "s.png"}, {"bench", "render"}, {"bench", "lod"}
@@ -256,9 +260,7 @@ class LauncherScriptTest {
         Run r = launch(Map.of(), "test", "-Dtest=Foo");
         assertEquals(0, r.exitCode(), r.stderr());
         assertTrue(
-                r.calls()
-                        .get(r.calls().size() - 1)
-                        .matches("xvfb-run -a -n \\d+ mvn -B verify -Dtest=Foo"),
+                r.calls().get(r.calls().size() - 1).matches(XVFB + " mvn -B verify -Dtest=Foo"),
                 r.calls().toString());
         assertTrue(r.calls().stream().noneMatch(c -> c.equals("mvn -B -q -DskipTests package")));
     }

@@ -221,7 +221,7 @@ public final class OffscreenRenderer implements AutoCloseable {
                     null);
         }
         try {
-            GLProfile.initSingleton();
+            GlProbe.ensure();
             if (api == GlApi.ES1 && GLProfile.isAvailable(GLProfile.GLES1)) {
                 emulate[0] = false;
                 return GLProfile.get(GLProfile.GLES1);
