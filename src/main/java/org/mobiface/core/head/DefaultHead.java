@@ -274,27 +274,50 @@ public final class DefaultHead {
         return true;
     }
 
+    /**
+     * The materials, each single-sided ({@link Material#doubleSided()} false) only where its
+     * surface is seen from its front side alone, so renderers may cull the back faces:
+     *
+     * <ul>
+     *   <li>skin: one surface wound outwards, neck capped; its openings (the eye slits, the mouth
+     *       slit continued inwards by the inner lips, which face into the mouth) are filled by the
+     *       eyeballs, sockets and mouth cavity, so its back side shows only through itself. It is
+     *       three quarters of the triangles, and its back faces were most of the frame's work.
+     *   <li>eye, tongue: closed ellipsoids (the renderers would cull them anyway; said here so a
+     *       glTF export says it too).
+     *   <li>teeth: double-sided. Each row is a thin band (6 mm) open at the gum line and at both
+     *       ends of the arch, so its inside can show through the ends of a wide-open mouth.
+     *   <li>mouth (the cavity), socket: double-sided. Both are seen from inside, through an
+     *       opening, at grazing angles (the socket only in the eye corners), and the jaw stretches
+     *       the cavity in every viseme; they are a few hundred triangles mostly behind the skin, so
+     *       culling them would save nothing measurable and risk holes.
+     * </ul>
+     */
     private static List<Material> materials() {
         List<Material> m = new ArrayList<>();
         float[] white = {1f, 1f, 1f, 1f};
-        m.add(new Material("skin", white, new float[] {0.10f, 0.09f, 0.08f}, 10f, "skin"));
-        m.add(new Material("eye", white, new float[] {0.6f, 0.6f, 0.6f}, 64f, "eye"));
-        m.add(new Material("teeth", white, new float[] {0.30f, 0.30f, 0.28f}, 32f, "teeth"));
-        m.add(new Material("tongue", white, new float[] {0.25f, 0.22f, 0.22f}, 24f, "tongue"));
+        m.add(new Material("skin", white, new float[] {0.10f, 0.09f, 0.08f}, 10f, "skin", false));
+        m.add(new Material("eye", white, new float[] {0.6f, 0.6f, 0.6f}, 64f, "eye", false));
+        m.add(new Material("teeth", white, new float[] {0.30f, 0.30f, 0.28f}, 32f, "teeth", true));
+        m.add(
+                new Material(
+                        "tongue", white, new float[] {0.25f, 0.22f, 0.22f}, 24f, "tongue", false));
         m.add(
                 new Material(
                         "socket",
                         new float[] {0.86f, 0.58f, 0.55f, 1f},
                         new float[] {0.2f, 0.2f, 0.2f},
                         30f,
-                        null));
+                        null,
+                        true));
         m.add(
                 new Material(
                         "mouth",
                         new float[] {0.20f, 0.055f, 0.060f, 1f},
                         new float[] {0.04f, 0.03f, 0.03f},
                         6f,
-                        null));
+                        null,
+                        true));
         return m;
     }
 

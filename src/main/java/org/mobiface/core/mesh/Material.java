@@ -5,7 +5,7 @@ import java.util.Objects;
 /**
  * How a part of a mesh looks: a diffuse colour (RGBA in [0,1]) modulating an optional texture, a
  * specular colour and shininess, as OpenGL ES 1.1's fixed-function lighting and the ES 2.0 shader
- * both use them. Immutable.
+ * both use them, and whether its back faces can be seen ({@link #doubleSided()}). Immutable.
  */
 public final class Material {
     private final String name;
@@ -13,8 +13,12 @@ public final class Material {
     private final float[] specular;
     private final float shininess;
     private final String texture;
+    private final boolean doubleSided;
 
     /**
+     * A double-sided material: what a format without a sidedness flag (OBJ/MTL, a version 1 {@code
+     * .mfm}) means, so an imported open surface keeps both faces.
+     *
      * @param diffuse RGBA
      * @param specular RGB
      * @param shininess OpenGL's specular exponent, 0..128
@@ -22,6 +26,21 @@ public final class Material {
      */
     public Material(
             String name, float[] diffuse, float[] specular, float shininess, String texture) {
+        this(name, diffuse, specular, shininess, texture, true);
+    }
+
+    /**
+     * @param doubleSided false if the surface is seen only from its front (counter-clockwise) side,
+     *     so renderers may cull its back faces and light it one-sided; glTF's {@code
+     *     material.doubleSided}
+     */
+    public Material(
+            String name,
+            float[] diffuse,
+            float[] specular,
+            float shininess,
+            String texture,
+            boolean doubleSided) {
         this.name = Objects.requireNonNull(name, "name");
         if (diffuse.length != 4 || specular.length != 3) {
             throw new IllegalArgumentException("diffuse is RGBA, specular RGB");
@@ -30,6 +49,7 @@ public final class Material {
         this.specular = specular.clone();
         this.shininess = shininess;
         this.texture = texture;
+        this.doubleSided = doubleSided;
     }
 
     public String name() {
@@ -55,8 +75,23 @@ public final class Material {
         return texture;
     }
 
+    /**
+     * Whether both faces of the surface can be seen (glTF's {@code doubleSided}). A single-sided
+     * material's back faces may be culled; a double-sided one's are drawn, with two-sided lighting,
+     * unless the part is a closed surface (then they are never visible: see {@code
+     * core.render.DrawList}).
+     */
+    public boolean doubleSided() {
+        return doubleSided;
+    }
+
     /** The same material without its texture (used when a texture file is missing). */
     public Material withoutTexture() {
-        return new Material(name, diffuse, specular, shininess, null);
+        return new Material(name, diffuse, specular, shininess, null, doubleSided);
+    }
+
+    /** The same material, double-sided or not. */
+    public Material withDoubleSided(boolean sides) {
+        return new Material(name, diffuse, specular, shininess, texture, sides);
     }
 }

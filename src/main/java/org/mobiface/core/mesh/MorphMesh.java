@@ -92,6 +92,27 @@ public final class MorphMesh {
         return new MorphMesh(base, targets, new ArrayList<>(featurePoints.values()), bounds);
     }
 
+    /**
+     * The same model with every material double-sided, or every one single-sided ({@link
+     * Material#doubleSided()}): to draw a model the way a format without the flag would, or to
+     * compare the two looks.
+     */
+    public MorphMesh withDoubleSided(boolean doubleSided) {
+        List<Material> materials = new ArrayList<>();
+        for (Material m : base.materials().values()) {
+            materials.add(m.withDoubleSided(doubleSided));
+        }
+        Mesh sided =
+                new Mesh(
+                        base.positionsView(),
+                        base.normalsView(),
+                        base.texCoordsView(),
+                        base.parts(),
+                        materials,
+                        new ArrayList<>(base.textures().values()));
+        return new MorphMesh(sided, targets, new ArrayList<>(featurePoints.values()), headBounds);
+    }
+
     /** The head's bounds the file gave ({@link #withHeadBounds}), or null if unknown. */
     public float[] headBounds() {
         return headBounds == null ? null : headBounds.clone();

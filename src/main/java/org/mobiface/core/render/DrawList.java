@@ -18,11 +18,15 @@ import org.mobiface.core.mesh.TextureImage;
  * short index buffer (OpenGL ES 1.1 and 2.0 core have no 32-bit indices), each part's range,
  * material and texture slot, and whether back faces of the part may be culled.
  *
- * <p>Culling is safe only for a closed surface: a part counts as closed when every edge, with
- * vertices welded by position (UV seams duplicate vertices), is shared by exactly two of its
- * triangles. Open parts (a mouth interior, eyelashes, a face mask without a back) are drawn
- * two-faced. A closed part with inconsistent winding would lose faces; the model loaders are
- * expected to orient triangles counter-clockwise seen from outside, as {@code MeshPart} documents.
+ * <p>Back faces of a part are culled, and it is lit one-sided, when its material is single-sided
+ * ({@link Material#doubleSided()} false: the model says the surface is seen only from its front, as
+ * glTF's {@code doubleSided} does) or when the part is a closed surface, whose back faces are
+ * hidden anyway: every edge, with vertices welded by position (UV seams duplicate vertices), shared
+ * by exactly two of its triangles. Only an open part of a double-sided material (a mouth interior,
+ * eyelashes, a face mask without a back, in a format that cannot say otherwise) is drawn two-faced
+ * with two-sided lighting. A culled part with inconsistent winding would lose faces; the model
+ * loaders are expected to orient triangles counter-clockwise seen from outside, as {@code MeshPart}
+ * documents.
  *
  * <p>In the core because every host draws from it: the desktop's JOGL renderers and the Android
  * app's GLSurfaceView renderers issue their draw calls over the same ranges, in the same order.
@@ -73,7 +77,10 @@ public final class DrawList {
             return count;
         }
 
-        /** Whether back faces may be culled (the part is closed). */
+        /**
+         * Whether back faces are culled and the part lit one-sided: its material is single-sided or
+         * the part is closed. False: both faces drawn, two-sided lighting.
+         */
         public boolean cull() {
             return cull;
         }
@@ -122,7 +129,14 @@ public final class DrawList {
             for (int k = 0; k < p.indexCount(); k++) {
                 indices.put((short) p.index(k));
             }
-            ranges[i] = new Range(p.name(), m, slot, first, p.indexCount(), isClosed(p, weld));
+            ranges[i] =
+                    new Range(
+                            p.name(),
+                            m,
+                            slot,
+                            first,
+                            p.indexCount(),
+                            !m.doubleSided() || isClosed(p, weld));
             first += p.indexCount();
         }
         ((Buffer) indices).flip(); // Buffer.flip(): ShortBuffer.flip() is newer than Android 26

@@ -11,6 +11,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.InvalidInputException;
+import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.mesh.Material;
 import org.mobiface.core.mesh.Mesh;
 import org.mobiface.core.mesh.MeshPart;
@@ -47,6 +48,50 @@ class DrawListTest {
         DrawList d = new DrawList(quad);
         assertFalse(d.ranges()[0].cull());
         assertEquals(-1, d.ranges()[0].textureSlot(), "a missing texture draws untextured");
+    }
+
+    @Test
+    void aSingleSidedOpenPartIsCulledADoubleSidedClosedOneToo() {
+        Mesh quad =
+                new Mesh(
+                        new float[] {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0},
+                        new float[] {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1},
+                        new float[8],
+                        List.of(new MeshPart("mask", "m", new int[] {0, 1, 2, 0, 2, 3})),
+                        List.of(
+                                new Material(
+                                        "m",
+                                        new float[] {1, 1, 1, 1},
+                                        new float[3],
+                                        1,
+                                        null,
+                                        false)),
+                        List.of());
+        assertTrue(new DrawList(quad).ranges()[0].cull(), "single-sided: culled though open");
+        Mesh closed = ProceduralHead.build().withDoubleSided(true).base();
+        assertTrue(new DrawList(closed).ranges()[0].cull(), "closed: culled though double-sided");
+    }
+
+    /**
+     * The default head says which of its parts are seen from one side only (DefaultHead's
+     * materials): the skin is culled although it is open at the eyes and the mouth; the open parts
+     * seen from inside or from both sides are drawn two-faced.
+     */
+    @Test
+    void theDefaultHeadCullsItsSkinAndKeepsItsInsidePartsTwoFaced() {
+        java.util.Map<String, Boolean> cull = new java.util.TreeMap<>();
+        for (DrawList.Range r : new DrawList(DefaultHead.generateUntextured().base()).ranges()) {
+            cull.put(r.part(), r.cull());
+        }
+        assertEquals(
+                "{eyeSockets=false, eyes=true, mouth=false, skin=true, teeth=false, tongue=true}",
+                cull.toString());
+        java.util.Map<String, Boolean> before = new java.util.TreeMap<>();
+        Mesh doubleSided = DefaultHead.generateUntextured().withDoubleSided(true).base();
+        for (DrawList.Range r : new DrawList(doubleSided).ranges()) {
+            before.put(r.part(), r.cull());
+        }
+        assertEquals(false, before.get("skin"), "the skin alone is an open surface");
     }
 
     @Test
