@@ -38,6 +38,11 @@ import org.mobiface.core.mesh.TextureImage;
  *   <li>colours, shininess and the ranges: float32, exact; textures: ARGB, raw or run-length.
  * </ul>
  *
+ * <p>Versions: 1, and 2, which adds each material's sidedness ({@link Material#doubleSided()}). The
+ * writer writes the lowest version that holds the model, so a model whose materials are all
+ * double-sided (what version 1 means) gives the same bytes as before version 2 existed and stays
+ * readable by a version 1 reader; the reader takes both.
+ *
  * <p>Reading never trusts the file: the payload length, every count and every size is checked
  * against a fixed limit and against the bytes actually present before anything is allocated, the
  * checksum is verified before the payload is parsed, and each problem becomes one {@link
@@ -50,7 +55,12 @@ public final class BinaryModelFormat {
     /** "MFMD": MobiFace MoDel. */
     static final byte[] MAGIC = {'M', 'F', 'M', 'D'};
 
-    static final int VERSION = 1;
+    /** The newest version this class reads and writes. */
+    static final int VERSION = 2;
+
+    /** The version that added the material sidedness byte. */
+    static final int VERSION_SIDED = 2;
+
     static final int HEADER_BYTES = 12;
 
     static final int MAX_PAYLOAD_BYTES = 64 << 20;
@@ -72,6 +82,8 @@ public final class BinaryModelFormat {
     private static final int RUN_LENGTH = 1;
     private static final int NO_TEXTURE = 0;
     private static final int HAS_TEXTURE = 1;
+    private static final int SINGLE_SIDED = 0;
+    private static final int DOUBLE_SIDED = 1;
 
     private BinaryModelFormat() {}
 
@@ -84,11 +96,12 @@ public final class BinaryModelFormat {
      *     non-finite number
      */
     public static void write(MorphMesh m, OutputStream out) throws IOException {
-        byte[] payload = payload(m);
+        int version = versionFor(m.base());
+        byte[] payload = payload(m, version);
         ByteArrayOutputStream file = new ByteArrayOutputStream(HEADER_BYTES + payload.length + 4);
         DataOutputStream d = new DataOutputStream(file);
         d.write(MAGIC);
-        d.writeShort(VERSION);
+        d.writeShort(version);
         d.writeShort(0); // flags, reserved
         d.writeInt(payload.length);
         d.write(payload);
@@ -105,7 +118,7 @@ public final class BinaryModelFormat {
      * memory.
      */
     public static long memoryBytes(MorphMesh m) {
-        return HEADER_BYTES + payload(m).length + 4L;
+        return HEADER_BYTES + payload(m, versionFor(m.base())).length + 4L;
     }
 
     /**
@@ -125,13 +138,23 @@ public final class BinaryModelFormat {
         return bytes;
     }
 
-    private static byte[] payload(MorphMesh m) {
+    /** The lowest version that holds the model: 2 if some material is single-sided, else 1. */
+    static int versionFor(Mesh b) {
+        for (Material mat : b.materials().values()) {
+            if (!mat.doubleSided()) {
+                return VERSION_SIDED;
+            }
+        }
+        return 1;
+    }
+
+    private static byte[] payload(MorphMesh m, int version) {
         try {
             ByteArrayOutputStream bytes = new ByteArrayOutputStream();
             DataOutputStream d = new DataOutputStream(bytes);
             Mesh b = m.base();
             writeTextures(b, d);
-            List<String> materialNames = writeMaterials(b, d);
+            List<String> materialNames = writeMaterials(b, version, d);
             writeGeometry(b, d);
             writeParts(b, materialNames, d);
             writeTargets(m, d);
@@ -177,7 +200,8 @@ public final class BinaryModelFormat {
         }
     }
 
-    private static List<String> writeMaterials(Mesh b, DataOutputStream d) throws IOException {
+    private static List<String> writeMaterials(Mesh b, int version, DataOutputStream d)
+            throws IOException {
         checkCount(b.materials().size(), MAX_MATERIALS, "materials");
         d.writeShort(b.materials().size());
         List<String> names = new ArrayList<>();
@@ -196,6 +220,9 @@ public final class BinaryModelFormat {
             } else {
                 d.writeByte(HAS_TEXTURE);
                 writeString(d, mat.texture());
+            }
+            if (version >= VERSION_SIDED) {
+                d.writeByte(mat.doubleSided() ? DOUBLE_SIDED : SINGLE_SIDED);
             }
         }
         return names;
@@ -382,9 +409,10 @@ public final class BinaryModelFormat {
         }
         h.u32("magic");
         int version = h.u16("version");
-        if (version != VERSION) {
+        if (version < 1 || version > VERSION) {
             throw h.error(
-                    4, "unsupported version " + version + " (this reader knows " + VERSION + ")");
+                    4,
+                    "unsupported version " + version + " (this reader knows 1 to " + VERSION + ")");
         }
         int flags = h.u16("flags");
         if (flags != 0) {
@@ -437,7 +465,7 @@ public final class BinaryModelFormat {
         }
         ByteCursor c = new ByteCursor(sourceName, file, HEADER_BYTES, total - 4, 0);
         try {
-            MorphMesh m = parsePayload(c);
+            MorphMesh m = parsePayload(c, version);
             if (c.remaining() != 0) {
                 throw c.error(c.remaining() + " bytes left over after the last section");
             }
@@ -461,9 +489,9 @@ public final class BinaryModelFormat {
         return n;
     }
 
-    private static MorphMesh parsePayload(ByteCursor c) {
+    private static MorphMesh parsePayload(ByteCursor c, int version) {
         List<TextureImage> textures = readTextures(c);
-        List<Material> materials = readMaterials(c);
+        List<Material> materials = readMaterials(c, version);
         long at = c.offset();
         int n = c.requireCount(c.u32("vertex count"), at, MAX_VERTICES, 14, "vertex");
         float[] box = new float[6];
@@ -558,7 +586,8 @@ public final class BinaryModelFormat {
         return out;
     }
 
-    private static List<Material> readMaterials(ByteCursor c) {
+    /** Version 1 has no sidedness byte: its materials are double-sided, as it always drew them. */
+    private static List<Material> readMaterials(ByteCursor c, int version) {
         long at = c.offset();
         int count = c.requireCount(c.u16("material count"), at, MAX_MATERIALS, 35, "material");
         List<Material> out = new ArrayList<>();
@@ -587,7 +616,21 @@ public final class BinaryModelFormat {
             } else if (flag != NO_TEXTURE) {
                 throw c.error(flagAt, what + " texture flag is " + flag + ", expected 0 or 1");
             }
-            out.add(new Material(name, diffuse, specular, shininess, texture));
+            boolean doubleSided = true;
+            if (version >= VERSION_SIDED) {
+                long sidesAt = c.offset();
+                int sides = c.u8(what + " sidedness");
+                if (sides != SINGLE_SIDED && sides != DOUBLE_SIDED) {
+                    throw c.error(
+                            sidesAt,
+                            what
+                                    + " sidedness is "
+                                    + sides
+                                    + ", expected 0 (single) or 1 (double)");
+                }
+                doubleSided = sides == DOUBLE_SIDED;
+            }
+            out.add(new Material(name, diffuse, specular, shininess, texture, doubleSided));
         }
         return out;
     }

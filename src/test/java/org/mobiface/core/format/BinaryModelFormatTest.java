@@ -53,6 +53,7 @@ class BinaryModelFormatTest {
             assertArrayEquals(m.specular(), n.specular());
             assertEquals(m.shininess(), n.shininess());
             assertEquals(m.texture(), n.texture());
+            assertEquals(m.doubleSided(), n.doubleSided());
         }
         assertEquals(
                 new ArrayList<>(a.textures().keySet()), new ArrayList<>(b.textures().keySet()));
@@ -178,11 +179,38 @@ class BinaryModelFormatTest {
         assertEquals(0, f[TARGET_GAPS + 1]); // vertex 2 right after
     }
 
+    /**
+     * Version 2 adds one sidedness byte after each material's texture field; a model whose
+     * materials are all double-sided is still written as version 1, byte for byte as before.
+     */
+    @Test
+    void singleSidedMaterialsTakeVersionTwoAndAllDoubleSidedStaysVersionOne() throws IOException {
+        TextureImage texel = new TextureImage("x", 1, 1, new int[] {0xFF00FF00});
+        byte[] v1 = bytes(tiny(texel));
+        assertEquals(1, u16(v1, 4));
+        assertTrue(roundTrip(tiny(texel)).base().materials().get("m").doubleSided());
+
+        MorphMesh single = tiny(texel).withDoubleSided(false);
+        byte[] v2 = bytes(single);
+        assertEquals(2, u16(v2, 4));
+        assertEquals(TOTAL + 1, v2.length);
+        int sides = SHININESS + 5; // after shininess (4) and the texture flag (1)
+        assertEquals(0, v2[sides]);
+        assertEquals(
+                Arrays.toString(Arrays.copyOfRange(v1, 12 + 4, sides)),
+                Arrays.toString(Arrays.copyOfRange(v2, 12 + 4, sides)));
+        assertFalse(roundTrip(single).base().materials().get("m").doubleSided());
+        assertEquals(v2.length, BinaryModelFormat.memoryBytes(single));
+
+        expect(patch(v2, sides, 2, true), "byte " + sides, "sidedness is 2");
+    }
+
     @Test
     void eachCorruptionGivesOneCleanLineNamingTheByte() throws IOException {
         byte[] good = bytes(tiny(new TextureImage("x", 1, 1, new int[] {0xFF00FF00})));
         expect(patch(good, 0, 'X', false), "byte 0", "magic");
-        expect(patch16(good, 4, 2, false), "byte 4", "unsupported version 2");
+        expect(patch16(good, 4, 3, false), "byte 4", "unsupported version 3");
+        expect(patch16(good, 4, 0, false), "byte 4", "unsupported version 0");
         expect(patch16(good, 6, 1, false), "byte 6", "flags");
         expect(patch32(good, 8, 0x7FFFFFFF, false), "byte 8", "exceeds the limit");
         expect(patch32(good, 8, 1_000_000, false), "byte " + TOTAL, "truncated");
