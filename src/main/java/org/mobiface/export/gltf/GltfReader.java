@@ -861,8 +861,10 @@ public final class GltfReader {
             return out;
         }
 
+        /** glTF's default material, for primitives without one: single-sided, as the spec says. */
         static Material plain(String name) {
-            return new Material(name, new float[] {1, 1, 1, 1}, new float[] {0, 0, 0}, 0f, null);
+            return new Material(
+                    name, new float[] {1, 1, 1, 1}, new float[] {0, 0, 0}, 0f, null, false);
         }
 
         String material(JsonNode prim, String pptr) throws IOException {
@@ -957,7 +959,11 @@ public final class GltfReader {
                                                         ptr + "/extras",
                                                         shininess)));
             }
-            materials.put(unique, new Material(unique, diffuse, specular, shininess, texture));
+            // glTF: back faces are culled unless the material says doubleSided (default false).
+            boolean doubleSided = json.bool(m, "doubleSided", ptr);
+            materials.put(
+                    unique,
+                    new Material(unique, diffuse, specular, shininess, texture, doubleSided));
             materialNames.put(mi, unique);
             return unique;
         }

@@ -275,6 +275,9 @@ public final class GltfWriter {
                 if (d[3] < 1f) {
                     o.put("alphaMode", "BLEND");
                 }
+                if (mat.doubleSided()) {
+                    o.put("doubleSided", true); // glTF's default is false: single-sided
+                }
                 ObjectNode ex = o.putObject("extras");
                 ArrayNode s = ex.putArray("mobifaceSpecular");
                 for (float c : mat.specular()) {
