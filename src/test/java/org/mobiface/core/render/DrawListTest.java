@@ -32,42 +32,29 @@ class DrawListTest {
         assertEquals(r[0].count() + r[1].count(), d.indices().remaining());
     }
 
+    /** A single quad of one material: every edge but the diagonal is used once, so it is open. */
+    private static Mesh quad(Material m) {
+        return new Mesh(
+                new float[] {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0},
+                new float[] {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1},
+                new float[8],
+                List.of(new MeshPart("mask", m.name(), new int[] {0, 1, 2, 0, 2, 3})),
+                List.of(m),
+                List.of());
+    }
+
     @Test
     void anOpenPartIsDrawnTwoFaced() {
-        // A single quad: every edge but the diagonal is used once.
-        Mesh quad =
-                new Mesh(
-                        new float[] {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0},
-                        new float[] {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1},
-                        new float[8],
-                        List.of(new MeshPart("mouth", "m", new int[] {0, 1, 2, 0, 2, 3})),
-                        List.of(
-                                new Material(
-                                        "m", new float[] {1, 1, 1, 1}, new float[3], 1, "gone")),
-                        List.of());
-        DrawList d = new DrawList(quad);
+        Material m = new Material("m", new float[] {1, 1, 1, 1}, new float[3], 1, "gone");
+        DrawList d = new DrawList(quad(m));
         assertFalse(d.ranges()[0].cull());
         assertEquals(-1, d.ranges()[0].textureSlot(), "a missing texture draws untextured");
     }
 
     @Test
     void aSingleSidedOpenPartIsCulledADoubleSidedClosedOneToo() {
-        Mesh quad =
-                new Mesh(
-                        new float[] {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0},
-                        new float[] {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1},
-                        new float[8],
-                        List.of(new MeshPart("mask", "m", new int[] {0, 1, 2, 0, 2, 3})),
-                        List.of(
-                                new Material(
-                                        "m",
-                                        new float[] {1, 1, 1, 1},
-                                        new float[3],
-                                        1,
-                                        null,
-                                        false)),
-                        List.of());
-        assertTrue(new DrawList(quad).ranges()[0].cull(), "single-sided: culled though open");
+        Material m = new Material("m", new float[] {1, 1, 1, 1}, new float[3], 1, null, false);
+        assertTrue(new DrawList(quad(m)).ranges()[0].cull(), "single-sided: culled though open");
         Mesh closed = ProceduralHead.build().withDoubleSided(true).base();
         assertTrue(new DrawList(closed).ranges()[0].cull(), "closed: culled though double-sided");
     }
