@@ -5,6 +5,7 @@ import java.util.Iterator;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
+import org.mobiface.core.format.ModelLimits;
 import org.mobiface.export.ImageTextures;
 
 /**
@@ -23,7 +24,9 @@ class ImageTextureFuzzTest {
 
     @ReaderFuzzTest
     void image(byte[] input) throws Exception {
-        long pixels = declaredPixels(input);
+        // Beyond the limit the reader refuses the header before decoding, so the allowance stops
+        // there (and 16449552 x 603979788 declared pixels would overflow the nanoseconds).
+        long pixels = Math.min(declaredPixels(input), ModelLimits.MAX_TEXTURE_PIXELS);
         ReaderContract.holds(
                 () -> ImageTextures.INSTANCE.decode("fuzz-texture", input),
                 pixels * NANOS_PER_PIXEL);
