@@ -159,11 +159,18 @@ class FaceAnimationTest {
                 for (int i = 0; i < 20_000; i++) { // warm up: let the JIT settle
                     a.evaluate((i % 1000) * step, w);
                 }
-                long before = threads.getCurrentThreadAllocatedBytes();
-                for (int i = 0; i < 200_000; i++) {
-                    a.evaluate((i % 1000) * step, w);
+                // The least of five rounds: a call that allocates shows in every round (200,000
+                // calls), while the JIT's own one-off work (a recompilation under load allocated
+                // 1440 bytes once) shows in one at most.
+                long allocated = Long.MAX_VALUE;
+                for (int round = 0; round < 5; round++) {
+                    long before = threads.getCurrentThreadAllocatedBytes();
+                    for (int i = 0; i < 200_000; i++) {
+                        a.evaluate((i % 1000) * step, w);
+                    }
+                    allocated =
+                            Math.min(allocated, threads.getCurrentThreadAllocatedBytes() - before);
                 }
-                long allocated = threads.getCurrentThreadAllocatedBytes() - before;
                 assertTrue(allocated < 1024, mode + "/" + blend + ": " + allocated + " bytes");
             }
         }
