@@ -73,9 +73,11 @@ public final class FixedPointBlender {
         float ns = Math.scalb(1f, 16 + normalBits);
         this.basePositions = toFixedThenShift(mesh.base().positionsView(), positionBits);
         this.baseNormals = toFixedThenShift(mesh.base().normalsView(), normalBits);
-        this.runStart = sparse.runStart;
-        this.runOffset = sparse.runOffset;
-        this.runLength = sparse.runLength;
+        // product(w, 0) is exactly 0, so bridging the short gaps changes no bit.
+        SparseTargets.Runs runs = sparse.bridged(SparseTargets.BRIDGED_GAP);
+        this.runStart = runs.start;
+        this.runOffset = runs.offset;
+        this.runLength = runs.length;
         this.positionDeltas = sparse.atOutput(toFixed(sparse.positionDeltas, ps));
         this.normalDeltas = sparse.atOutput(toFixed(sparse.normalDeltas, ns));
         this.active = new ActiveTargets(sparse.targetCount(), maxActiveTargets);
@@ -140,9 +142,9 @@ public final class FixedPointBlender {
     }
 
     /**
-     * A += round(W·D / 65536) run by run, one index for output and deltas (see SparseTargets), in
-     * int arithmetic only: {@link #product} is the 64-bit rounding exactly, in a form C2
-     * vectorises.
+     * A += round(W·D / 65536) run by run, one index for output and deltas, short gaps bridged (see
+     * SparseTargets), in int arithmetic only: {@link #product} is the 64-bit rounding exactly, in a
+     * form C2 vectorises.
      */
     private void addDeltas(int[][] deltas, int[] out) {
         for (int a = 0; a < active.count; a++) {

@@ -30,6 +30,8 @@ public final class FloatBlender {
     private final SparseTargets targets;
     private final float[][] positionDeltas;
     private final float[][] normalDeltas;
+    private final SparseTargets.Runs exactRuns;
+    private final SparseTargets.Runs bridgedRuns;
     private final ActiveTargets active;
 
     /** A blender visiting every target with a non-negligible weight. */
@@ -51,6 +53,12 @@ public final class FloatBlender {
         this.targets = new SparseTargets(mesh.targets(), onlyVertices);
         this.positionDeltas = targets.atOutput(targets.positionDeltas);
         this.normalDeltas = targets.atOutput(targets.normalDeltas);
+        this.exactRuns = targets.runs();
+        // A few measured vertices gain nothing from bridging (and their gaps are wide).
+        this.bridgedRuns =
+                onlyVertices != null
+                        ? exactRuns
+                        : targets.bridged(SparseTargets.BRIDGED_GAP, basePositions, baseNormals);
         this.active = new ActiveTargets(targets.targetCount(), maxActiveTargets);
     }
 
@@ -87,15 +95,19 @@ public final class FloatBlender {
         }
     }
 
-    /** The sparse sum, run by run; one index for output and deltas (see SparseTargets). */
+    /**
+     * The sparse sum, run by run; one index for output and deltas, short gaps bridged (see
+     * SparseTargets#bridged: the same bits), the exact runs for a weight that is not finite.
+     */
     private void addDeltas(float[][] deltas, float[] out) {
-        int[] runStart = targets.runStart;
-        int[] runOffset = targets.runOffset;
-        int[] runLength = targets.runLength;
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
             float w = active.weight[a];
             float[] d = deltas[t];
+            SparseTargets.Runs runs = Float.isFinite(w) ? bridgedRuns : exactRuns;
+            int[] runStart = runs.start;
+            int[] runOffset = runs.offset;
+            int[] runLength = runs.length;
             for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
                 for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
                     out[i] += w * d[i];

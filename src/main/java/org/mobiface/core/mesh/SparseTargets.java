@@ -22,6 +22,14 @@ import java.util.List;
  * <p>Immutable after construction (the arrays are not exposed outside the package).
  */
 final class SparseTargets {
+    /**
+     * The widest gap between two runs of a target that the blenders bridge, in components (32
+     * vertices). Measured with {@code bench blend --interleaved} on the default head's 922 level,
+     * all targets, float ÷ copy-only floor: 4.71 unbridged, 2.14 at 24, 1.66 at 96, 1.75 at 192,
+     * 1.90 at 768, 1.92 bridging whole targets (BENCHMARKS.md).
+     */
+    static final int BRIDGED_GAP = 96;
+
     final int[] start;
     final int[] vertex3;
     final float[] positionDeltas;
@@ -91,6 +99,78 @@ final class SparseTargets {
                 runLength[r] += 3;
             }
         }
+    }
+
+    /**
+     * A target's runs as a blender walks them: run {@code r} of target {@code t} ({@code start[t]
+     * <= r < start[t+1]}) covers {@code length[r]} output components from {@code offset[r]}.
+     */
+    static final class Runs {
+        final int[] start;
+        final int[] offset;
+        final int[] length;
+
+        Runs(int[] start, int[] offset, int[] length) {
+            this.start = start;
+            this.offset = offset;
+            this.length = length;
+        }
+    }
+
+    /** The exact runs: consecutive vertices only. */
+    Runs runs() {
+        return new Runs(runStart, runOffset, runLength);
+    }
+
+    /**
+     * The runs with gaps of at most {@code maxGap} components between two runs of a target bridged:
+     * the deltas laid out by {@link #atOutput} are zero there, so the bridged loop adds {@code w·0}
+     * to the components in between. At the handset levels a target moves runs of 2 to 8 vertices a
+     * few vertices apart, and each run paid a vector loop's set-up for a handful of elements.
+     *
+     * <p>Adding {@code w·0} leaves every value as it was, with two exceptions: a non-finite weight
+     * makes NaN (the caller keeps the exact runs for those), and {@code -0.0 + +0.0} is {@code
+     * +0.0}. A sum is {@code -0.0} only when both terms are, so a component is safe to bridge when
+     * its starting value is not {@code -0.0}: a gap is bridged only if no component in it starts as
+     * {@code -0.0} in {@code startValues} (each array given; none for the fixed-point blender,
+     * whose {@code product(w, 0)} is exactly 0). So the bridged blend gives the same bits.
+     *
+     * @param startValues the output's starting values per array the runs serve (the base positions,
+     *     the base normals), for the {@code -0.0} check
+     */
+    Runs bridged(int maxGap, float[]... startValues) {
+        int targets = targetCount();
+        int[] start = new int[targets + 1];
+        int[] offset = new int[runOffset.length];
+        int[] length = new int[runLength.length];
+        int n = 0;
+        for (int t = 0; t < targets; t++) {
+            for (int r = runStart[t]; r < runStart[t + 1]; r++) {
+                int end = n > start[t] ? offset[n - 1] + length[n - 1] : -1;
+                int gap = runOffset[r] - end;
+                if (end >= 0 && gap <= maxGap && noNegativeZero(startValues, end, runOffset[r])) {
+                    length[n - 1] = runOffset[r] + runLength[r] - offset[n - 1];
+                } else {
+                    offset[n] = runOffset[r];
+                    length[n] = runLength[r];
+                    n++;
+                }
+            }
+            start[t + 1] = n;
+        }
+        return new Runs(
+                start, java.util.Arrays.copyOf(offset, n), java.util.Arrays.copyOf(length, n));
+    }
+
+    private static boolean noNegativeZero(float[][] arrays, int from, int to) {
+        for (float[] a : arrays) {
+            for (int i = from; i < to; i++) {
+                if (Float.floatToRawIntBits(a[i]) == 0x80000000) {
+                    return false;
+                }
+            }
+        }
+        return true;
     }
 
     /**

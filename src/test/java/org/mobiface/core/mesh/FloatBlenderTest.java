@@ -87,24 +87,103 @@ class FloatBlenderTest {
             float[] w = signedWeights(rnd, MESH.targets().size());
             blender.blend(w, pos, nrm);
             blender.blend(w, posOnly, null);
-            float[] p = MESH.base().positionsView().clone();
-            float[] n = MESH.base().normalsView().clone();
-            for (int t = 0; t < w.length; t++) {
-                if (!(Math.abs(w[t]) >= 1f / 65536f)) {
-                    continue;
-                }
-                MorphTarget mt = MESH.targets().get(t);
-                int[] v = mt.verticesView();
-                for (int j = 0; j < v.length; j++) {
-                    for (int c = 0; c < 3; c++) {
-                        p[3 * v[j] + c] += w[t] * mt.positionDeltasView()[3 * j + c];
-                        n[3 * v[j] + c] += w[t] * mt.normalDeltasView()[3 * j + c];
-                    }
-                }
-            }
+            float[] p = vertexByVertex(MESH, w, true);
+            float[] n = vertexByVertex(MESH, w, false);
             assertArrayEquals(p, pos); // no delta: bit for bit (floatToIntBits)
             assertArrayEquals(n, nrm);
             assertArrayEquals(p, posOnly);
+        }
+    }
+
+    /** The reference: base plus each applied target's w·delta, vertex by vertex, target order. */
+    static float[] vertexByVertex(MorphMesh mesh, float[] w, boolean positions) {
+        float[] out = (positions ? mesh.base().positionsView() : mesh.base().normalsView()).clone();
+        for (int t = 0; t < mesh.targets().size(); t++) {
+            if (!(Math.abs(w[t]) >= 1f / 65536f)) {
+                continue;
+            }
+            MorphTarget mt = mesh.targets().get(t);
+            int[] v = mt.verticesView();
+            float[] d = positions ? mt.positionDeltasView() : mt.normalDeltasView();
+            for (int j = 0; j < v.length; j++) {
+                for (int c = 0; c < 3; c++) {
+                    out[3 * v[j] + c] += w[t] * d[3 * j + c];
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The handset levels' targets move short runs a few vertices apart, and the blender bridges
+     * those gaps (adding w·0 there); on the default head's 922-triangle level and its master the
+     * blend is still bit for bit the vertex-by-vertex sum.
+     */
+    @Test
+    void bridgedGapsGiveTheVertexByVertexSumOnTheDefaultHeadsLevels() throws Exception {
+        for (String model : new String[] {"default-head-922", "default-head"}) {
+            MorphMesh mesh = org.mobiface.bench.BenchModels.load(model);
+            FloatBlender blender = new FloatBlender(mesh);
+            int len = mesh.base().vertexCount() * 3;
+            float[] pos = new float[len];
+            float[] nrm = new float[len];
+            Random rnd = new Random(31);
+            for (int trial = 0; trial < 10; trial++) {
+                float[] w = signedWeights(rnd, mesh.targets().size());
+                blender.blend(w, pos, nrm);
+                assertArrayEquals(vertexByVertex(mesh, w, true), pos, model);
+                assertArrayEquals(vertexByVertex(mesh, w, false), nrm, model);
+            }
+        }
+    }
+
+    /**
+     * What bridging a gap could change and must not: a -0.0 the gap starts with (−0.0 + 0.0 is
+     * +0.0), and a vertex in the gap under a weight that is not finite (∞·0 is NaN).
+     */
+    @Test
+    void aBridgedGapKeepsNegativeZeroAndIgnoresNonFiniteWeights() {
+        // Six vertices; the target moves 0, 1, 3 and 5: gaps at 2 (x is -0.0, kept apart) and at 4
+        // (bridged).
+        float[] pos = {0, 0, 0, 1, 0, 0, -0f, 1, 0, 2, 1, 0, 3, 0, 0, 4, 1, 0};
+        float[] nrm = new float[18];
+        for (int v = 0; v < 6; v++) {
+            nrm[3 * v + 2] = 1;
+        }
+        java.util.List<MeshPart> parts = new java.util.ArrayList<>();
+        parts.add(new MeshPart("skin", "m", new int[] {0, 1, 2, 3, 4, 5}));
+        java.util.List<Material> materials = new java.util.ArrayList<>();
+        materials.add(new Material("m", new float[] {1, 1, 1, 1}, new float[3], 1f, null));
+        Mesh base =
+                new Mesh(pos, nrm, new float[12], parts, materials, new java.util.ArrayList<>());
+        int[] moved = {0, 1, 3, 5};
+        float[] d = new float[12];
+        java.util.Arrays.fill(d, 0.25f);
+        java.util.List<MorphTarget> targets = new java.util.ArrayList<>();
+        targets.add(new MorphTarget("t", moved, d, d.clone()));
+        MorphMesh mesh = new MorphMesh(base, targets, new java.util.ArrayList<>());
+        FloatBlender blender = new FloatBlender(mesh);
+        float[] p = new float[18];
+        float[] n = new float[18];
+        for (float w :
+                new float[] {
+                    0.5f, -0.5f, Float.POSITIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NaN
+                }) {
+            blender.blend(new float[] {w}, p, n);
+            for (int c = 0; c < 3; c++) {
+                assertEquals(
+                        Float.floatToRawIntBits(pos[6 + c]),
+                        Float.floatToRawIntBits(p[6 + c]),
+                        "vertex 2 under " + w);
+                assertEquals(
+                        Float.floatToRawIntBits(pos[12 + c]),
+                        Float.floatToRawIntBits(p[12 + c]),
+                        "vertex 4 under " + w);
+                assertEquals(
+                        Float.floatToRawIntBits(nrm[12 + c]),
+                        Float.floatToRawIntBits(n[12 + c]),
+                        "normal 4 under " + w);
+            }
         }
     }
 
