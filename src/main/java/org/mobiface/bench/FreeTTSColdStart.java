@@ -11,7 +11,9 @@ import com.sun.speech.freetts.en.us.cmu_us_kal.KevinVoiceDirectory;
  * any program that speaks with FreeTTS pays before its first sentence is done. A mobiface command
  * that speaks cannot start faster than this; the start-up goal is a ratio to it.
  *
- * <p>Usage: {@code FreeTTSColdStart WORDS...}.
+ * <p>Usage: {@code FreeTTSColdStart WORDS...}. Prints one line, {@code startupMillis=...}: the time
+ * from the JVM's start (the runtime bean's start time, as {@link LodStartup} measures its first
+ * frame) to the end of the speak.
  */
 public final class FreeTTSColdStart {
     private FreeTTSColdStart() {}
@@ -31,6 +33,10 @@ public final class FreeTTSColdStart {
         if (!voice.speak(String.join(" ", args))) {
             throw new IllegalStateException("FreeTTS did not speak");
         }
+        long millis =
+                System.currentTimeMillis()
+                        - java.lang.management.ManagementFactory.getRuntimeMXBean().getStartTime();
         voice.deallocate();
+        System.out.println("startupMillis=" + millis);
     }
 }

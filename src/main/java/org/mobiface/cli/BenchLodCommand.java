@@ -15,6 +15,7 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import org.mobiface.bench.LodStartup;
 import org.mobiface.bench.PipelineMeasure;
+import org.mobiface.bench.StartupMeasure;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.format.BinaryModelFormat;
@@ -121,12 +122,11 @@ final class BenchLodCommand implements Callable<Integer> {
         Figure11Chart figure = new Figure11Chart("mobiface on the emulated Nokia N95 (figure 11)");
         StringBuilder table =
                 new StringBuilder("triangles,target,vertices,memoryBytes,startupMillis,fps\n");
-        System.out.println(
+        String header =
                 "| asked | triangles | vertices | model memory (bytes) | start-up to first frame (ms,"
                         + " median of "
                         + runs
-                        + ") | frames per second (median) |");
-        System.out.println("|---|---|---|---|---|---|");
+                        + ") | ÷ FreeTTS cold start | frames per second (median) |";
         // Runs interleave the levels (run 1 of every level, then run 2, ...) so that a change in
         // the machine's load spreads over all levels instead of tilting the curve.
         List<MorphMesh> levels = new ArrayList<>();
@@ -140,10 +140,17 @@ final class BenchLodCommand implements Callable<Integer> {
         }
         double[][] startup = new double[counts.size()][runs];
         double[][] fps = new double[counts.size()][runs];
+        // The start-up goal's baseline, in the same rounds: FreeTTS's own cold start (a fresh JVM
+        // that allocates kevin16 and speaks the script's words), on the same clock.
+        double[] freetts = new double[runs];
+        List<String> baseline =
+                StartupMeasure.freettsColdStart(
+                        java(), System.getProperty("java.class.path"), parsed.spokenText());
         try {
             for (int r = 0; r < runs; r++) {
+                freetts[r] = value(output(baseline), "startupMillis");
                 for (int i = 0; i < counts.size(); i++) {
-                    String line = child(files.get(i), weights, n95);
+                    String line = output(lodStartup(files.get(i), weights, n95));
                     startup[i][r] = value(line, "startupMillis");
                     fps[i][r] = value(line, "fps");
                 }
@@ -151,6 +158,9 @@ final class BenchLodCommand implements Callable<Integer> {
         } finally {
             AtomicFiles.deleteTree(work);
         }
+        double freettsMillis = PipelineMeasure.median(freetts);
+        System.out.println(header);
+        System.out.println("|---|---|---|---|---|---|---|");
         for (int i = 0; i < counts.size(); i++) {
             MorphMesh level = levels.get(i);
             int n = counts.get(i);
@@ -171,14 +181,23 @@ final class BenchLodCommand implements Callable<Integer> {
             System.out.println(
                     String.format(
                             Locale.ROOT,
-                            "| %d | %d | %d | %d | %.0f | %.1f |",
+                            "| %d | %d | %d | %d | %.0f | %.2f | %.1f |",
                             n,
                             tris,
                             level.base().vertexCount(),
                             bytes,
                             s,
+                            s / freettsMillis,
                             f));
         }
+        System.out.println();
+        System.out.println(
+                String.format(
+                        Locale.ROOT,
+                        "FreeTTS cold start (allocate kevin16, speak the script; JVM start to the"
+                                + " end of the speak), median of %d in the same rounds: %.0f ms",
+                        runs,
+                        freettsMillis));
         AtomicFiles.write(csvOut, table.toString().getBytes(StandardCharsets.UTF_8));
         figure.writePng(png, 800, 900);
         System.err.println("mobiface: bench lod: wrote " + csvOut + " and " + png);
@@ -204,10 +223,13 @@ final class BenchLodCommand implements Callable<Integer> {
         return bytes.toByteArray();
     }
 
-    private static String child(Path model, Path weights, DeviceProfile d)
-            throws IOException, InterruptedException {
+    private static String java() {
+        return Paths.get(System.getProperty("java.home"), "bin", "java").toString();
+    }
+
+    private static List<String> lodStartup(Path model, Path weights, DeviceProfile d) {
         List<String> cmd = new ArrayList<>();
-        cmd.add(Paths.get(System.getProperty("java.home"), "bin", "java").toString());
+        cmd.add(java());
         cmd.add("-cp");
         cmd.add(System.getProperty("java.class.path"));
         cmd.add(LodStartup.class.getName());
@@ -215,11 +237,16 @@ final class BenchLodCommand implements Callable<Integer> {
         cmd.add(weights.toString());
         cmd.add(Integer.toString(d.screenWidth()));
         cmd.add(Integer.toString(d.screenHeight()));
+        return cmd;
+    }
+
+    /** A child process's standard output; it must exit with 0. */
+    private static String output(List<String> cmd) throws IOException, InterruptedException {
         Process p = new ProcessBuilder(cmd).redirectError(ProcessBuilder.Redirect.INHERIT).start();
         byte[] out = p.getInputStream().readAllBytes();
         if (!p.waitFor(5, TimeUnit.MINUTES) || p.exitValue() != 0) {
             p.destroyForcibly();
-            throw new IllegalStateException("the start-up child failed for " + model);
+            throw new IllegalStateException("the start-up child failed: " + String.join(" ", cmd));
         }
         return new String(out, StandardCharsets.UTF_8).trim();
     }

@@ -91,6 +91,21 @@ class BenchCommandTest {
         BufferedImage chart = ImageIO.read(work.resolve("f.png").toFile());
         assertEquals(800, chart.getWidth());
         assertTrue(p.out().contains("| 137 |") && p.out().contains("| 304 |"), p.out());
+        // The start-up goal's baseline in the same rounds, and each level's ratio to it.
+        java.util.regex.Matcher baseline =
+                java.util.regex.Pattern.compile("FreeTTS cold start .*: (\\d+) ms")
+                        .matcher(p.out());
+        assertTrue(baseline.find(), p.out());
+        double freetts = Double.parseDouble(baseline.group(1));
+        assertTrue(freetts > 0, p.out());
+        for (String row : p.out().split("\n")) {
+            if (row.startsWith("| 137 |") || row.startsWith("| 304 |")) {
+                String[] cells = row.split("\\|");
+                double startup = Double.parseDouble(cells[5].trim());
+                double ratio = Double.parseDouble(cells[6].trim());
+                assertEquals(startup / freetts, ratio, 0.01 + startup / freetts * 0.01, row);
+            }
+        }
         assertEquals(tempsBefore, benchTemps(), "the children's work folder is removed");
     }
 
