@@ -45,9 +45,33 @@ import org.mobiface.core.mesh.VertexNormals;
  * targets are named by {@code mesh.extras.targetNames} and merged by name across meshes; feature
  * points come from {@code mesh.extras.mobifaceFeaturePoints}.
  *
- * <p>Limits, stated plainly: a skinned mesh is shown in its bind pose (its vertices as stored,
- * skins and animations ignored); only TEXCOORD_0 and the base colour of pbrMetallicRoughness are
- * used; points and lines are skipped with a warning; Draco/meshopt compression is refused.
+ * <p>The read is a pipeline of stages, each a method or a small class that takes what it reads and
+ * returns what it makes (as meshoptimizer's {@code simplifier.cpp} passes its arrays):
+ *
+ * <ol>
+ *   <li>{@link #container}: the GLB chunks (or the whole file) → where the JSON is, the BIN chunk;
+ *   <li>{@link #parse}: strict UTF-8 and JSON → the root object;
+ *   <li>{@link #checkAsset}: the version and the required extensions;
+ *   <li>{@link Materials#read}: {@code materials}, {@code textures}, {@code images} → materials,
+ *       decoded textures, texture transforms per material;
+ *   <li>{@link VrmExpressions#read}: VRM 0/1 expressions and the humanoid head;
+ *   <li>{@link GltfScene#instances}: {@code scenes}, {@code nodes}, {@code skins} → the meshes the
+ *       scene shows, each with its world transform (a skin's bind pose);
+ *   <li>{@link #headJoints}: the head joint and those under it;
+ *   <li>{@link GltfGeometry#read}: the instances' primitives through their accessors → one vertex
+ *       array, the parts, the vertex blocks, the head bounds;
+ *   <li>{@link #completeNormals}: normals for the vertices that had none;
+ *   <li>{@link GltfTargets#read}: the blocks' morph targets merged by name, the VRM expressions;
+ *   <li>{@link #featurePoints}: {@code mesh.extras.mobifaceFeaturePoints} on the blocks.
+ * </ol>
+ *
+ * Buffers, buffer views and accessors are resolved on demand through one {@link GltfAccessors}. The
+ * order is part of the behaviour: it decides which problem of a bad file is reported first, and the
+ * order of the warnings.
+ *
+ * <p>Limits, stated plainly: a skinned mesh is shown in its bind pose (joint animation and
+ * animations ignored); only TEXCOORD_0 and the base colour of pbrMetallicRoughness are used; points
+ * and lines are skipped with a warning; Draco compression is refused (meshopt is decoded).
  *
  * <p>Every offset, count and index is checked against the bytes that exist; a problem throws {@link
  * InvalidInputException} naming the byte offset (GLB structure) or JSON pointer. Stateless and
@@ -115,9 +139,8 @@ public final class GltfReader {
         GltfJson json = new GltfJson(source);
         GltfAccessors acc =
                 new GltfAccessors(source, new GltfJson(source), root, file.bin, resolver);
-        // The stages, in the order their checks and warnings happen. Each takes what it reads and
-        // returns what it makes; buffers, views and accessors are resolved on demand by acc (it
-        // caches decoded buffers and meshopt views, nothing a later stage depends on).
+        // The stages (see the class comment), in the order their checks and warnings happen. acc
+        // caches decoded buffers and meshopt views; no stage depends on what another cached.
         checkAsset(json, root);
         Materials materials = Materials.read(json, root, acc, codec, warnings);
         VrmExpressions vrm = VrmExpressions.read(json, root);
