@@ -49,28 +49,8 @@ final class GltfTargets {
                     throw json.error(tptr, "expected an object");
                 }
                 String name = uniqueName(json, b, t, inBlock, warnings);
-                float[] dp = new float[3 * b.count];
-                float[] dn = new float[3 * b.count];
-                if (target.get("POSITION") != null) {
-                    dp =
-                            GltfGeometry.sameCount(
-                                    json,
-                                    acc,
-                                    json.index(target, "POSITION", tptr),
-                                    tptr + "/POSITION",
-                                    b.count,
-                                    3);
-                }
-                if (target.get("NORMAL") != null) {
-                    dn =
-                            GltfGeometry.sameCount(
-                                    json,
-                                    acc,
-                                    json.index(target, "NORMAL", tptr),
-                                    tptr + "/NORMAL",
-                                    b.count,
-                                    3);
-                }
+                float[] dp = deltas(json, acc, target, "POSITION", tptr, b.count);
+                float[] dn = deltas(json, acc, target, "NORMAL", tptr, b.count);
                 if (!b.transform.isIdentity()) {
                     b.transform.vectors(dp);
                     b.transform.normalDeltas(dn);
@@ -102,6 +82,17 @@ final class GltfTargets {
                             + ModelLimits.MAX_TARGETS);
         }
         return out;
+    }
+
+    /** A target's {@code POSITION} or {@code NORMAL} deltas; zeros if it has none. */
+    private static float[] deltas(
+            GltfJson json, GltfAccessors acc, JsonNode target, String key, String tptr, int count)
+            throws IOException {
+        if (target.get(key) == null) {
+            return new float[3 * count];
+        }
+        return GltfGeometry.sameCount(
+                json, acc, json.index(target, key, tptr), tptr + "/" + key, count, 3);
     }
 
     /**
