@@ -53,6 +53,7 @@ public final class AvatarFixtures {
     public static final String[] NAMINGS = {"ours", "oculus", "arkit", "vrm0", "vrm1"};
 
     private static final ObjectMapper MAPPER = new ObjectMapper();
+    private static final String PACK_SCRIPT = "src/test/fixtures/avatars/pack.sh";
 
     private AvatarFixtures() {}
 
@@ -62,16 +63,28 @@ public final class AvatarFixtures {
         System.out.println("fixtures in " + dir.toAbsolutePath());
     }
 
-    /** Writes the fixtures into {@code dir} unless a complete set is there already. */
+    /**
+     * Writes the fixtures into {@code dir} unless a complete set made from the same head and the
+     * same packing script is there already: {@code .complete} holds a SHA-256 of the exports and
+     * the script, so a set left from an older default head is made again (it once failed a mouth
+     * check after the head's f/v shape was retuned).
+     */
     public static synchronized Path ensure(Path dir) throws IOException, InterruptedException {
         Path done = dir.resolve(".complete");
-        if (Files.isRegularFile(done)) {
+        MorphMesh head = DefaultHead.generate();
+        Map<String, byte[]> exports = new LinkedHashMap<>();
+        for (String naming : NAMINGS) {
+            exports.put(naming, export(head, naming));
+        }
+        String key = fingerprint(exports);
+        if (Files.isRegularFile(done)
+                && new String(Files.readAllBytes(done), StandardCharsets.UTF_8).equals(key)) {
             return dir;
         }
+        Files.deleteIfExists(done);
         Files.createDirectories(dir);
-        MorphMesh head = DefaultHead.generate();
-        for (String naming : NAMINGS) {
-            Files.write(dir.resolve(naming + ".glb"), export(head, naming));
+        for (Map.Entry<String, byte[]> e : exports.entrySet()) {
+            Files.write(dir.resolve(e.getKey() + ".glb"), e.getValue());
         }
         // The WebP fixture: vrm1 with its textures made WebP by cwebp.
         Path tex = Files.createDirectories(dir.resolve("textures"));
@@ -88,13 +101,27 @@ public final class AvatarFixtures {
         w.webp = webp;
         Files.write(dir.resolve("vrm1-webp.glb"), w.glb());
         run(dir, "gltfpack");
-        Files.write(done, new byte[0]);
+        Files.write(done, key.getBytes(StandardCharsets.UTF_8));
         return dir;
+    }
+
+    /** SHA-256 of the exports and of the packing script, in hex. */
+    private static String fingerprint(Map<String, byte[]> exports) throws IOException {
+        try {
+            java.security.MessageDigest sha = java.security.MessageDigest.getInstance("SHA-256");
+            for (byte[] glb : exports.values()) {
+                sha.update(glb);
+            }
+            sha.update(Files.readAllBytes(Paths.get(PACK_SCRIPT)));
+            return java.util.HexFormat.of().formatHex(sha.digest());
+        } catch (java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException(e);
+        }
     }
 
     /** Runs a stage of the committed packing script: cwebp, or gltfpack (npm, pinned). */
     static void run(Path dir, String stage) throws IOException, InterruptedException {
-        Path script = Paths.get("src/test/fixtures/avatars/pack.sh").toAbsolutePath();
+        Path script = Paths.get(PACK_SCRIPT).toAbsolutePath();
         Process p =
                 new ProcessBuilder(
                                 "bash", script.toString(), stage, dir.toAbsolutePath().toString())
