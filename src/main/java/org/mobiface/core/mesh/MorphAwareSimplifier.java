@@ -372,28 +372,71 @@ public final class MorphAwareSimplifier {
                     0,
                     "input has " + base.triangleCount() + " triangles, at or below the target");
         }
-        Run run = new Run(mesh, options);
-        run.pos = Run.loadPoses(mesh.base(), mesh.targets());
-        run.buildAdjacency();
-        run.weldTexturePoles();
-        float[][] normals =
-                Run.sumInputNormals(
-                        run.pos, run.tri, run.triAlive, run.rep, mesh.base(), mesh.targets());
-        run.inputNormal = normals[0];
-        run.storedNormal = normals[1];
-        run.partner =
-                Run.findContacts(
-                        run.pos,
-                        run.poses,
-                        run.livePositionVertices(),
-                        options.contactTolerance * run.diag,
-                        run.lock);
-        run.classifyVertices();
-        run.computePoseQuadrics();
-        run.rankEdgeCollapses();
-        run.collapseEdges();
-        run.compactMesh();
-        return run.rebuildTargets();
+        // The stages, in pipeline order: each takes what it reads and returns what it makes.
+        // Only collapseEdges changes its inputs (the connectivity, the quadrics and the queue);
+        // weldTexturePoles rewrites corners and findContacts or-s its locks into contactLocks.
+        List<MorphTarget> targets = mesh.targets();
+        int errorPoses = options.morphAware ? 1 + targets.size() : 1;
+        double diag = Math.max(base.boundsDiagonal(), 1e-30);
+        int tolerance = (int) Math.floor(options.targetTriangles * 0.01);
+        PosePositions positions = loadPoses(base, targets);
+        Connectivity connectivity = buildAdjacency(positions, base, options.dropParts, diag);
+        float[] texCoords = weldTexturePoles(connectivity, base);
+        InputNormals normals = sumInputNormals(positions, connectivity, base, targets);
+        int[] contactLocks = new int[base.vertexCount()];
+        int[] partner =
+                findContacts(
+                        positions,
+                        connectivity.livePositionVertices(),
+                        options.contactTolerance * diag,
+                        contactLocks);
+        VertexKinds kinds =
+                classifyVertices(
+                        connectivity,
+                        options.lockedVertices,
+                        mesh.featurePoints().values(),
+                        contactLocks,
+                        partner);
+        PoseQuadrics quadrics =
+                computePoseQuadrics(
+                        positions,
+                        errorPoses,
+                        connectivity,
+                        partWeights(base, options),
+                        options.preserveBoundaries);
+        CollapseQueue queue = rankEdgeCollapses(connectivity, kinds, quadrics, positions);
+        Collapses collapses =
+                collapseEdges(
+                        connectivity,
+                        kinds,
+                        quadrics,
+                        positions,
+                        normals,
+                        diag,
+                        queue,
+                        options.targetTriangles,
+                        tolerance);
+        String note = note(connectivity, base, options.targetTriangles, tolerance, collapses.count);
+        Compaction kept =
+                compactMesh(connectivity, mesh.featurePoints().values(), options.lockedVertices);
+        MorphMesh reduced =
+                rebuildTargets(
+                        mesh,
+                        positions,
+                        kept,
+                        texCoords,
+                        connectivity.wedgeNext,
+                        connectivity.droppedPart);
+        int triangles = reduced.base().triangleCount();
+        return new Result(
+                reduced,
+                kept.newIndex,
+                options.targetTriangles,
+                Math.abs(triangles - options.targetTriangles) <= tolerance,
+                lockedCount(connectivity, kinds),
+                kinds.nonManifoldEdges,
+                collapses.largestError,
+                note);
     }
 
     /**
@@ -560,1761 +603,1386 @@ public final class MorphAwareSimplifier {
         return Math.sqrt(nx * nx + ny * ny + nz * nz);
     }
 
-    /** The one-ring of a position vertex: its neighbours and what kind of edge leads to each. */
-    private static final class Ring {
-        int size;
-        int[] vertex = new int[16];
-        int[] triangles = new int[16]; // how many live triangles share the edge
-        int[] part = new int[16];
-        int[] wedgeSelf = new int[16];
-        int[] wedgeOther = new int[16];
-        boolean[] forward = new boolean[16]; // self -> other in the first triangle's order
-        boolean[] feature = new boolean[16];
-        boolean[] open = new boolean[16]; // exactly one triangle
-        int features;
-        int opens;
-        boolean nonManifold;
+    /**
+     * Per pose, the input surface's normals at each vertex: {@link #summed}, the sum of the
+     * area-weighted normals of each position vertex's input triangles, {@code (rep * poses + pose)
+     * * 3} (from the positions and winding, not from the stored normals, which a file may lack or
+     * have inverted); and {@link #stored}, the input's own normals of every vertex index and pose
+     * where they agree with the summed ones (0 where they do not), {@code (vertex * poses + pose) *
+     * 3}. Made by {@link #sumInputNormals}; read only after that.
+     */
+    static final class InputNormals {
+        final float[] summed;
+        final float[] stored;
 
-        int indexOf(int v) {
-            for (int k = 0; k < size; k++) {
-                if (vertex[k] == v) {
-                    return k;
-                }
-            }
-            return -1;
-        }
-
-        void add(int other, int partOf, int ws, int wo, boolean fwd) {
-            int k = indexOf(other);
-            if (k < 0) {
-                if (size == vertex.length) {
-                    int m = size * 2;
-                    vertex = Arrays.copyOf(vertex, m);
-                    triangles = Arrays.copyOf(triangles, m);
-                    part = Arrays.copyOf(part, m);
-                    wedgeSelf = Arrays.copyOf(wedgeSelf, m);
-                    wedgeOther = Arrays.copyOf(wedgeOther, m);
-                    forward = Arrays.copyOf(forward, m);
-                    feature = Arrays.copyOf(feature, m);
-                    open = Arrays.copyOf(open, m);
-                }
-                k = size++;
-                vertex[k] = other;
-                triangles[k] = 1;
-                part[k] = partOf;
-                wedgeSelf[k] = ws;
-                wedgeOther[k] = wo;
-                forward[k] = fwd;
-                feature[k] = false;
-                return;
-            }
-            triangles[k]++;
-            // A second triangle on the edge: an ordinary edge only if it is the same part, the
-            // same vertex indices (no UV seam) and consistently oriented (opposite direction).
-            if (triangles[k] == 2
-                    && (part[k] != partOf
-                            || wedgeSelf[k] != ws
-                            || wedgeOther[k] != wo
-                            || forward[k] == fwd)) {
-                feature[k] = true;
-            }
-        }
-
-        void finish() {
-            features = 0;
-            opens = 0;
-            nonManifold = false;
-            for (int k = 0; k < size; k++) {
-                open[k] = triangles[k] == 1;
-                if (triangles[k] != 2) {
-                    feature[k] = true;
-                }
-                if (triangles[k] > 2) {
-                    nonManifold = true;
-                }
-                if (feature[k]) {
-                    features++;
-                }
-                if (open[k]) {
-                    opens++;
-                }
-            }
+        InputNormals(float[] summed, float[] stored) {
+            this.summed = summed;
+            this.stored = stored;
         }
     }
 
     /**
-     * A collapse's wedge map: each vertex index (wedge) of the removed position vertex u goes to
-     * the index of the kept vertex v it shares a triangle with, so UV seams survive the collapse.
-     * Filled by the check, read by the collapse. A few entries; linear search. Not thread-safe.
+     * What {@link #findContacts} and {@link #classifyVertices} found for each position vertex:
+     * {@link #lock}, why it may never be removed (LOCK_ bits; 0: free), and {@link #partner}, the
+     * vertex it closes onto (-1: none). Read only after classification. The other kinds (interior,
+     * or on a seam, part border or open border) are derived from the live ring whenever a vertex is
+     * ranked or checked, so they follow the collapses.
      */
-    private static final class WedgeMap {
-        int[] from = new int[8];
-        int[] to = new int[8];
-        int size;
+    static final class VertexKinds {
+        final int[] lock;
+        final int[] partner;
+        final int nonManifoldEdges;
 
-        void clear() {
-            size = 0;
-        }
-
-        int find(int wedge) {
-            for (int m = 0; m < size; m++) {
-                if (from[m] == wedge) {
-                    return m;
-                }
-            }
-            return -1;
-        }
-
-        void add(int wedge, int into) {
-            if (size == from.length) {
-                from = Arrays.copyOf(from, size * 2);
-                to = Arrays.copyOf(to, size * 2);
-            }
-            from[size] = wedge;
-            to[size++] = into;
+        VertexKinds(int[] lock, int[] partner, int nonManifoldEdges) {
+            this.lock = lock;
+            this.partner = partner;
+            this.nonManifoldEdges = nonManifoldEdges;
         }
     }
 
     /**
-     * The collapse candidates: each position vertex's allowed collapses sorted by (cost, v), and a
-     * binary min-heap of the vertices keyed on (cost, u) of their cheapest remaining one. Its top
-     * is the minimum over every candidate in (cost, u, v) order, the order a heap of all candidates
-     * would pop them in, without the stale entries that heap would keep: re-ranking a vertex
-     * replaces its list ({@link #set}).
+     * The collapse stages' scratch: three rings and the candidate buffers. Whatever takes it
+     * overwrites it; it carries nothing from one call to the next.
      */
-    private static final class CollapseQueue {
-        private final int[][] to;
-        private final double[][] cost;
-        private final int[] count;
-        private final int[] head;
-        private final int[] heap;
-        private final int[] slot; // index in heap, -1 when absent
-        private final int[] stamp; // the collapse count when the list was set
-        private int size;
-
-        CollapseQueue(int vertices) {
-            to = new int[vertices][];
-            cost = new double[vertices][];
-            count = new int[vertices];
-            head = new int[vertices];
-            heap = new int[vertices];
-            slot = new int[vertices];
-            Arrays.fill(slot, -1);
-            stamp = new int[vertices];
-        }
-
-        /**
-         * The cost u's list gave the collapse into v, or NaN when the list lacks it or was set
-         * before {@code since} (a collapse count).
-         */
-        double listed(int u, int v, int since) {
-            if (stamp[u] < since) {
-                return Double.NaN;
-            }
-            for (int i = 0; i < count[u]; i++) {
-                if (to[u][i] == v) {
-                    return cost[u][i];
-                }
-            }
-            return Double.NaN;
-        }
-
-        boolean isEmpty() {
-            return size == 0;
-        }
-
-        /**
-         * Replaces u's candidates by the first n of (vs, cs), in any order, at collapse count s.
-         */
-        void set(int u, int[] vs, double[] cs, int n, int s) {
-            stamp[u] = s;
-            if (to[u] == null || to[u].length < n) {
-                to[u] = new int[Math.max(n, 8)];
-                cost[u] = new double[Math.max(n, 8)];
-            }
-            int[] t = to[u];
-            double[] c = cost[u];
-            for (int i = 0; i < n; i++) {
-                // insertion by (cost, v): the lists are a ring long
-                double ci = cs[i];
-                int vi = vs[i];
-                int j = i;
-                while (j > 0 && (c[j - 1] > ci || (c[j - 1] == ci && t[j - 1] > vi))) {
-                    t[j] = t[j - 1];
-                    c[j] = c[j - 1];
-                    j--;
-                }
-                t[j] = vi;
-                c[j] = ci;
-            }
-            count[u] = n;
-            head[u] = 0;
-            update(u);
-        }
-
-        int topFrom() {
-            return heap[0];
-        }
-
-        int topTo() {
-            int u = heap[0];
-            return to[u][head[u]];
-        }
-
-        double topCost() {
-            int u = heap[0];
-            return cost[u][head[u]];
-        }
-
-        /** Consumes the top candidate; its vertex's next one takes its place. */
-        void advance() {
-            int u = heap[0];
-            head[u]++;
-            update(u);
-        }
-
-        /** Puts u where its current cheapest candidate belongs, or out when it has none. */
-        private void update(int u) {
-            int i = slot[u];
-            if (head[u] >= count[u]) {
-                if (i >= 0) {
-                    int last = heap[--size];
-                    slot[u] = -1;
-                    if (i < size) {
-                        put(i, last);
-                        siftDown(siftUp(i));
-                    }
-                }
-                return;
-            }
-            if (i < 0) {
-                i = size++;
-                put(i, u);
-            }
-            siftDown(siftUp(i));
-        }
-
-        private int siftUp(int i) {
-            int u = heap[i];
-            while (i > 0) {
-                int parent = (i - 1) >>> 1;
-                if (!less(u, heap[parent])) {
-                    break;
-                }
-                put(i, heap[parent]);
-                i = parent;
-            }
-            put(i, u);
-            return i;
-        }
-
-        private void put(int i, int u) {
-            heap[i] = u;
-            slot[u] = i;
-        }
-
-        private void siftDown(int i) {
-            int u = heap[i];
-            while (true) {
-                int child = 2 * i + 1;
-                if (child >= size) {
-                    break;
-                }
-                if (child + 1 < size && less(heap[child + 1], heap[child])) {
-                    child++;
-                }
-                if (!less(heap[child], u)) {
-                    break;
-                }
-                put(i, heap[child]);
-                i = child;
-            }
-            put(i, u);
-        }
-
-        private boolean less(int a, int b) {
-            double ca = cost[a][head[a]], cb = cost[b][head[b]];
-            if (ca != cb) {
-                return ca < cb;
-            }
-            return a < b;
-        }
-    }
-
-    /** The state of one simplification; stages are its methods, in pipeline order. */
-    private static final class Run {
-        final MorphMesh input;
-        final Mesh base;
-        final Options options;
-        final int nv; // vertex indices
-        final int poses; // neutral + targets
-        final int errorPoses; // poses counted in the error (1 when target-blind)
-        final double diag;
-        double[] pos; // (vertex * poses + pose) * 3: a vertex's poses side by side
-        float[] inputNormal; // (rep * poses + pose) * 3: summed input triangle normals per pose
-        float[] storedNormal; // (vertex * poses + pose) * 3: the input's normals, 0 where inverted
-        int nt;
-        int[] tri; // current vertex index per corner
-        int[] triPart;
-        boolean[] triAlive;
-        int liveTriangles;
-        int dropped;
-        int[] partStart;
-        boolean[] droppedPart;
-        int droppedPartTriangles;
-
-        int[] rep; // the smallest vertex index with the same position in every pose
-        int[] wedgeNext; // circular list of the vertices sharing a rep
-        int[][] vertexTris; // by rep: live triangles touching it
-        int[] vertexTriCount;
-        boolean[] removed;
-        int[] lock;
-        int[] partner;
-        int nonManifoldEdges;
-        double[] quadric; // (rep * errorPoses + pose) * 10: a vertex's quadrics side by side
-        double[] selfCost; // (rep * errorPoses + pose): Q_rep(x_rep), while selfCostValid[rep]
-        boolean[] selfCostValid;
-        int[] quadricChanged; // by rep: the collapse count after the last collapse into it
-        double[] vertexArea; // by rep, neutral, for error normalisation
-        final CollapseQueue queue;
-        int[] candidateTo = new int[16]; // pushCandidates' scratch
+    static final class Scratch {
+        final VertexRing u = new VertexRing();
+        final VertexRing v = new VertexRing();
+        final VertexRing w = new VertexRing();
+        int[] candidateTo = new int[16];
         double[] candidateCost = new double[16];
-        double largestError;
-        int collapses;
-        String note;
-        final int tolerance;
+    }
 
-        final Ring ringU = new Ring();
-        final Ring ringV = new Ring();
-        final Ring ringW = new Ring();
-        final WedgeMap edgeWedges = new WedgeMap();
-        final WedgeMap partnerWedges = new WedgeMap();
+    /** How {@link #collapseEdges} ended. */
+    static final class Collapses {
+        final int count;
+        final double largestError;
 
-        float[] texCoords; // null, or the input's with texture poles welded
-        int weldedPoles;
-
-        int[] newIndex;
-        int newCount;
-        int[] oldOfNew;
-        int[][] newParts;
-
-        Run(MorphMesh input, Options options) {
-            this.input = input;
-            this.base = input.base();
-            this.options = options;
-            this.nv = base.vertexCount();
-            this.poses = 1 + input.targets().size();
-            this.errorPoses = options.morphAware ? poses : 1;
-            this.diag = Math.max(base.boundsDiagonal(), 1e-30);
-            this.tolerance = (int) Math.floor(options.targetTriangles * 0.01);
-            this.queue = new CollapseQueue(nv);
+        Collapses(int count, double largestError) {
+            this.count = count;
+            this.largestError = largestError;
         }
+    }
 
-        /**
-         * Dense positions of every pose, summed in float as a blender does (base + delta): {@code
-         * (vertex * poses + pose) * 3}, pose 0 the neutral, pose t + 1 target t.
-         */
-        static double[] loadPoses(Mesh base, List<MorphTarget> targets) {
-            float[] p = base.positionsView();
-            int nv = base.vertexCount(), poses = 1 + targets.size();
-            double[] pos = new double[poses * nv * 3];
-            float[] scratch = p.clone();
+    /** The vertices and triangles that survive, renumbered ({@link #compactMesh}). */
+    static final class Compaction {
+        final int[] newIndex; // old vertex index to new, -1 where removed
+        final int[] oldOfNew;
+        final int[][] newParts; // per input part, the new vertex indices of its triangles
+
+        Compaction(int[] newIndex, int[] oldOfNew, int[][] newParts) {
+            this.newIndex = newIndex;
+            this.oldOfNew = oldOfNew;
+            this.newParts = newParts;
+        }
+    }
+
+    /**
+     * Dense positions of every pose, summed in float as a blender does (base + delta): {@code
+     * (vertex * poses + pose) * 3}, pose 0 the neutral, pose t + 1 target t.
+     */
+    static PosePositions loadPoses(Mesh base, List<MorphTarget> targets) {
+        float[] p = base.positionsView();
+        int nv = base.vertexCount(), poses = 1 + targets.size();
+        double[] pos = new double[poses * nv * 3];
+        float[] scratch = p.clone();
+        for (int i = 0; i < nv; i++) {
+            for (int k = 0; k < 3; k++) {
+                pos[i * poses * 3 + k] = p[i * 3 + k];
+            }
+        }
+        for (int t = 0; t < targets.size(); t++) {
+            MorphTarget target = targets.get(t);
+            int[] tv = target.verticesView();
+            float[] d = target.positionDeltasView();
+            for (int i = 0; i < tv.length; i++) {
+                for (int k = 0; k < 3; k++) {
+                    scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k] + d[i * 3 + k];
+                }
+            }
             for (int i = 0; i < nv; i++) {
                 for (int k = 0; k < 3; k++) {
-                    pos[i * poses * 3 + k] = p[i * 3 + k];
+                    pos[(i * poses + t + 1) * 3 + k] = scratch[i * 3 + k];
                 }
             }
-            for (int t = 0; t < targets.size(); t++) {
-                MorphTarget target = targets.get(t);
-                int[] tv = target.verticesView();
-                float[] d = target.positionDeltasView();
-                for (int i = 0; i < tv.length; i++) {
-                    for (int k = 0; k < 3; k++) {
-                        scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k] + d[i * 3 + k];
-                    }
-                }
-                for (int i = 0; i < nv; i++) {
-                    for (int k = 0; k < 3; k++) {
-                        pos[(i * poses + t + 1) * 3 + k] = scratch[i * 3 + k];
-                    }
-                }
-                for (int i = 0; i < tv.length; i++) {
-                    for (int k = 0; k < 3; k++) {
-                        scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k];
-                    }
+            for (int i = 0; i < tv.length; i++) {
+                for (int k = 0; k < 3; k++) {
+                    scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k];
                 }
             }
-            return pos;
         }
+        return new PosePositions(pos, poses);
+    }
 
-        /**
-         * Groups vertex indices that share a position in every pose (UV seams, part borders with
-         * duplicated vertices) and builds the triangle lists per position vertex.
-         */
-        void buildAdjacency() {
-            Integer[] order = new Integer[nv];
-            for (int i = 0; i < nv; i++) {
-                order[i] = i;
-            }
-            Arrays.sort(
-                    order,
-                    (a, b) -> {
-                        for (int p = 0; p < poses; p++) {
-                            for (int k = 0; k < 3; k++) {
-                                double x = pos[(a * poses + p) * 3 + k];
-                                double y = pos[(b * poses + p) * 3 + k];
-                                if (x < y) {
-                                    return -1;
-                                }
-                                if (x > y) {
-                                    return 1;
-                                }
+    /**
+     * Groups vertex indices that share a position in every pose (UV seams, part borders with
+     * duplicated vertices) and builds the triangle lists per position vertex. Triangles of the
+     * {@code dropParts} and degenerate ones (left only with dropDegenerateTriangles, else refused)
+     * are listed but not alive.
+     */
+    static Connectivity buildAdjacency(
+            PosePositions positions, Mesh base, String[] dropParts, double diag) {
+        int nv = base.vertexCount(), poses = positions.count;
+        double[] pos = positions.xyz;
+        Integer[] order = new Integer[nv];
+        for (int i = 0; i < nv; i++) {
+            order[i] = i;
+        }
+        Arrays.sort(
+                order,
+                (a, b) -> {
+                    for (int p = 0; p < poses; p++) {
+                        for (int k = 0; k < 3; k++) {
+                            double x = pos[(a * poses + p) * 3 + k];
+                            double y = pos[(b * poses + p) * 3 + k];
+                            if (x < y) {
+                                return -1;
+                            }
+                            if (x > y) {
+                                return 1;
                             }
                         }
-                        return Integer.compare(a, b);
-                    });
-            rep = new int[nv];
-            wedgeNext = new int[nv];
-            int start = 0;
-            while (start < nv) {
-                int end = start + 1;
-                while (end < nv && samePosition(order[start], order[end])) {
-                    end++;
-                }
-                int r = order[start]; // smallest index: ties were broken by index
-                for (int k = start; k < end; k++) {
-                    rep[order[k]] = r;
-                    wedgeNext[order[k]] = order[k + 1 < end ? k + 1 : start];
-                }
-                start = end;
-            }
-
-            List<MeshPart> parts = base.parts();
-            partStart = new int[parts.size() + 1];
-            nt = 0;
-            for (int i = 0; i < parts.size(); i++) {
-                partStart[i] = nt;
-                nt += parts.get(i).triangleCount();
-            }
-            partStart[parts.size()] = nt;
-            tri = new int[nt * 3];
-            triPart = new int[nt];
-            triAlive = new boolean[nt];
-            int t = 0;
-            liveTriangles = 0;
-            droppedPart = new boolean[parts.size()];
-            for (int pi = 0; pi < parts.size(); pi++) {
-                MeshPart part = parts.get(pi);
-                droppedPart[pi] = Arrays.asList(options.dropParts).contains(part.name());
-                for (int k = 0; k < part.triangleCount(); k++, t++) {
-                    for (int c = 0; c < 3; c++) {
-                        tri[3 * t + c] = part.index(3 * k + c);
                     }
-                    triPart[t] = pi;
-                    // degenerate ones are left only with dropDegenerateTriangles (else refused)
-                    triAlive[t] =
-                            !isDegenerate(
-                                    base.positionsView(),
-                                    tri[3 * t],
-                                    tri[3 * t + 1],
-                                    tri[3 * t + 2],
-                                    diag);
-                    if (droppedPart[pi]) {
-                        triAlive[t] = false;
-                        droppedPartTriangles++;
-                    } else if (triAlive[t]) {
-                        liveTriangles++;
-                    } else {
-                        dropped++;
-                    }
-                }
+                    return Integer.compare(a, b);
+                });
+        int[] rep = new int[nv];
+        int[] wedgeNext = new int[nv];
+        int start = 0;
+        while (start < nv) {
+            int end = start + 1;
+            while (end < nv && samePosition(positions, order[start], order[end])) {
+                end++;
             }
-            vertexTris = new int[nv][];
-            vertexTriCount = new int[nv];
-            for (t = 0; t < nt; t++) {
-                if (!triAlive[t]) {
-                    continue;
-                }
-                for (int c = 0; c < 3; c++) {
-                    addTriangle(rep[tri[3 * t + c]], t);
-                }
+            int r = order[start]; // smallest index: ties were broken by index
+            for (int k = start; k < end; k++) {
+                rep[order[k]] = r;
+                wedgeNext[order[k]] = order[k + 1 < end ? k + 1 : start];
             }
-            removed = new boolean[nv];
-            lock = new int[nv];
+            start = end;
         }
 
-        private boolean samePosition(int a, int b) {
-            for (int p = 0; p < poses; p++) {
+        List<MeshPart> parts = base.parts();
+        int[] partStart = new int[parts.size() + 1];
+        int nt = 0;
+        for (int i = 0; i < parts.size(); i++) {
+            partStart[i] = nt;
+            nt += parts.get(i).triangleCount();
+        }
+        partStart[parts.size()] = nt;
+        int[] tri = new int[nt * 3];
+        int[] triPart = new int[nt];
+        boolean[] triAlive = new boolean[nt];
+        boolean[] droppedPart = new boolean[parts.size()];
+        int degenerate = 0, droppedPartTriangles = 0;
+        int t = 0;
+        for (int pi = 0; pi < parts.size(); pi++) {
+            MeshPart part = parts.get(pi);
+            droppedPart[pi] = Arrays.asList(dropParts).contains(part.name());
+            for (int k = 0; k < part.triangleCount(); k++, t++) {
+                for (int c = 0; c < 3; c++) {
+                    tri[3 * t + c] = part.index(3 * k + c);
+                }
+                triPart[t] = pi;
+                triAlive[t] =
+                        !isDegenerate(
+                                base.positionsView(),
+                                tri[3 * t],
+                                tri[3 * t + 1],
+                                tri[3 * t + 2],
+                                diag);
+                if (droppedPart[pi]) {
+                    triAlive[t] = false;
+                    droppedPartTriangles++;
+                } else if (!triAlive[t]) {
+                    degenerate++;
+                }
+            }
+        }
+        return new Connectivity(
+                tri,
+                triPart,
+                triAlive,
+                partStart,
+                droppedPart,
+                degenerate,
+                droppedPartTriangles,
+                rep,
+                wedgeNext);
+    }
+
+    private static boolean samePosition(PosePositions positions, int a, int b) {
+        double[] pos = positions.xyz;
+        int poses = positions.count;
+        for (int p = 0; p < poses; p++) {
+            for (int k = 0; k < 3; k++) {
+                if (pos[(a * poses + p) * 3 + k] != pos[(b * poses + p) * 3 + k]) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /**
+     * Welds the wedges of texture-map poles into one. A UV sphere (or any polar or cylindrical map)
+     * has, at each pole, one vertex index per triangle of the pole fan: same position in every
+     * pose, same normal, the same v and a different u each. Left as they are, every edge of the fan
+     * is a seam, the pole and its whole first ring are corners, and a 952- triangle eyeball cannot
+     * go below about 110 triangles. The texture does not depend on u at a pole (that is what makes
+     * it a pole), so the fan's wedges become one vertex with the mean u; the pole and its ring are
+     * then ordinary vertices. Conditions: at least three wedges, all in one part, identical normals
+     * and one texture coordinate equal in all (within 1e-6). A corner where charts with different
+     * texture content meet fails the last test and stays a corner.
+     *
+     * @param mesh read, and written: the corners of a welded pole take the kept wedge (a wedge of
+     *     the same position vertex, so the triangle lists do not change)
+     * @return the texture coordinates with the poles' mean u, or null when nothing was welded
+     */
+    static float[] weldTexturePoles(Connectivity mesh, Mesh base) {
+        int nv = mesh.vertexCount, nt = mesh.triAlive.length;
+        int[] tri = mesh.tri, triPart = mesh.triPart, rep = mesh.rep, wedgeNext = mesh.wedgeNext;
+        float[] uv = base.texCoordsView();
+        float[] nrm = base.normalsView();
+        int[] partOfVertex = new int[nv];
+        Arrays.fill(partOfVertex, -1);
+        for (int t = 0; t < nt; t++) {
+            for (int c = 0; c < 3; c++) {
+                int v = tri[3 * t + c];
+                partOfVertex[v] =
+                        partOfVertex[v] == -1 || partOfVertex[v] == triPart[t] ? triPart[t] : -2;
+            }
+        }
+        int[] target = null;
+        float[] texCoords = null;
+        for (int r = 0; r < nv; r++) {
+            if (rep[r] != r || wedgeNext[r] == r) {
+                continue;
+            }
+            int count = 0;
+            boolean ok = true;
+            boolean sameU = true, sameV = true;
+            int ref = -1;
+            int part = -1;
+            for (int w = r, first = 1; first == 1 || w != r; w = wedgeNext[w], first = 0) {
+                if (partOfVertex[w] == -1) {
+                    continue; // an index no triangle uses (the closing column of a grid)
+                }
+                part = part == -1 ? partOfVertex[w] : part;
+                count++;
+                if (partOfVertex[w] != part || part < 0) {
+                    ok = false;
+                    break;
+                }
                 for (int k = 0; k < 3; k++) {
-                    if (pos[(a * poses + p) * 3 + k] != pos[(b * poses + p) * 3 + k]) {
-                        return false;
-                    }
-                }
-            }
-            return true;
-        }
-
-        private void addTriangle(int r, int t) {
-            int[] list = vertexTris[r];
-            if (list == null) {
-                list = new int[8];
-                vertexTris[r] = list;
-            } else if (vertexTriCount[r] == list.length) {
-                list = Arrays.copyOf(list, list.length * 2);
-                vertexTris[r] = list;
-            }
-            list[vertexTriCount[r]++] = t;
-        }
-
-        private void removeTriangle(int r, int t) {
-            int[] list = vertexTris[r];
-            int n = vertexTriCount[r];
-            for (int k = 0; k < n; k++) {
-                if (list[k] == t) {
-                    list[k] = list[n - 1];
-                    vertexTriCount[r] = n - 1;
-                    return;
-                }
-            }
-        }
-
-        /**
-         * Welds the wedges of texture-map poles into one. A UV sphere (or any polar or cylindrical
-         * map) has, at each pole, one vertex index per triangle of the pole fan: same position in
-         * every pose, same normal, the same v and a different u each. Left as they are, every edge
-         * of the fan is a seam, the pole and its whole first ring are corners, and a 952- triangle
-         * eyeball cannot go below about 110 triangles. The texture does not depend on u at a pole
-         * (that is what makes it a pole), so the fan's wedges become one vertex with the mean u;
-         * the pole and its ring are then ordinary vertices. Conditions: at least three wedges, all
-         * in one part, identical normals and one texture coordinate equal in all (within 1e-6). A
-         * corner where charts with different texture content meet fails the last test and stays a
-         * corner.
-         */
-        void weldTexturePoles() {
-            float[] uv = base.texCoordsView();
-            float[] nrm = base.normalsView();
-            int[] partOfVertex = new int[nv];
-            Arrays.fill(partOfVertex, -1);
-            for (int t = 0; t < nt; t++) {
-                for (int c = 0; c < 3; c++) {
-                    int v = tri[3 * t + c];
-                    partOfVertex[v] =
-                            partOfVertex[v] == -1 || partOfVertex[v] == triPart[t]
-                                    ? triPart[t]
-                                    : -2;
-                }
-            }
-            int[] target = null;
-            for (int r = 0; r < nv; r++) {
-                if (rep[r] != r || wedgeNext[r] == r) {
-                    continue;
-                }
-                int count = 0;
-                boolean ok = true;
-                boolean sameU = true, sameV = true;
-                int ref = -1;
-                int part = -1;
-                for (int w = r, first = 1; first == 1 || w != r; w = wedgeNext[w], first = 0) {
-                    if (partOfVertex[w] == -1) {
-                        continue; // an index no triangle uses (the closing column of a grid)
-                    }
-                    part = part == -1 ? partOfVertex[w] : part;
-                    count++;
-                    if (partOfVertex[w] != part || part < 0) {
+                    if (ref >= 0 && nrm[3 * w + k] != nrm[3 * ref + k]) {
                         ok = false;
-                        break;
-                    }
-                    for (int k = 0; k < 3; k++) {
-                        if (ref >= 0 && nrm[3 * w + k] != nrm[3 * ref + k]) {
-                            ok = false;
-                        }
-                    }
-                    if (ref < 0) {
-                        ref = w;
-                    }
-                    sameU &= Math.abs(uv[2 * w] - uv[2 * ref]) <= 1e-6;
-                    sameV &= Math.abs(uv[2 * w + 1] - uv[2 * ref + 1]) <= 1e-6;
-                }
-                if (!ok || count < 3 || !(sameU || sameV)) {
-                    continue;
-                }
-                if (target == null) {
-                    target = new int[nv];
-                    Arrays.fill(target, -1);
-                    texCoords = uv.clone();
-                }
-                double sum = 0;
-                int free = sameV ? 0 : 1; // the coordinate that varies around the pole
-                int keep = -1;
-                for (int w = r, first = 1; first == 1 || w != r; w = wedgeNext[w], first = 0) {
-                    if (partOfVertex[w] == -1) {
-                        continue;
-                    }
-                    keep = keep == -1 ? w : Math.min(keep, w);
-                    sum += uv[2 * w + free];
-                }
-                for (int w = r, first = 1; first == 1 || w != r; w = wedgeNext[w], first = 0) {
-                    if (partOfVertex[w] != -1) {
-                        target[w] = keep;
                     }
                 }
-                texCoords[2 * keep + free] = (float) (sum / count);
-                weldedPoles++;
+                if (ref < 0) {
+                    ref = w;
+                }
+                sameU &= Math.abs(uv[2 * w] - uv[2 * ref]) <= 1e-6;
+                sameV &= Math.abs(uv[2 * w + 1] - uv[2 * ref + 1]) <= 1e-6;
+            }
+            if (!ok || count < 3 || !(sameU || sameV)) {
+                continue;
             }
             if (target == null) {
-                return;
+                target = new int[nv];
+                Arrays.fill(target, -1);
+                texCoords = uv.clone();
             }
-            for (int i = 0; i < tri.length; i++) {
-                if (target[tri[i]] >= 0) {
-                    tri[i] = target[tri[i]];
-                }
-            }
-        }
-
-        /**
-         * Per pose, each position vertex's sum of the area-weighted normals of its input triangles:
-         * the input surface's orientation there, from its positions and winding (not from its
-         * stored normals, which a file may lack or have inverted); and the stored normals of every
-         * pose where they agree with it (0 where they do not).
-         *
-         * @param pos every pose's positions ({@link #loadPoses})
-         * @param tri the input triangles' vertex indices
-         * @param triAlive which of them count
-         * @param rep each vertex index's position vertex
-         * @return {summed by (rep * poses + pose) * 3, stored by (vertex * poses + pose) * 3}
-         */
-        static float[][] sumInputNormals(
-                double[] pos,
-                int[] tri,
-                boolean[] triAlive,
-                int[] rep,
-                Mesh base,
-                List<MorphTarget> targets) {
-            int nv = base.vertexCount(), poses = 1 + targets.size(), nt = triAlive.length;
-            float[] inputNormal = new float[poses * nv * 3];
-            double[] n = new double[3];
-            for (int t = 0; t < nt; t++) {
-                if (!triAlive[t]) {
+            double sum = 0;
+            int free = sameV ? 0 : 1; // the coordinate that varies around the pole
+            int keep = -1;
+            for (int w = r, first = 1; first == 1 || w != r; w = wedgeNext[w], first = 0) {
+                if (partOfVertex[w] == -1) {
                     continue;
                 }
-                for (int p = 0; p < poses; p++) {
-                    double len =
-                            normal(pos, poses, p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
-                    for (int c = 0; c < 3; c++) {
-                        int o = (rep[tri[3 * t + c]] * poses + p) * 3;
-                        for (int k = 0; k < 3; k++) {
-                            inputNormal[o + k] += (float) (n[k] * len);
-                        }
-                    }
+                keep = keep == -1 ? w : Math.min(keep, w);
+                sum += uv[2 * w + free];
+            }
+            for (int w = r, first = 1; first == 1 || w != r; w = wedgeNext[w], first = 0) {
+                if (partOfVertex[w] != -1) {
+                    target[w] = keep;
                 }
             }
-            // The stored normals, per pose, where they agree with the winding (a file's normals
-            // may be missing or inverted: those vertices are judged by the winding alone).
-            float[] n0 = base.normalsView();
-            float[] storedNormal = new float[poses * nv * 3];
-            for (int i = 0; i < nv; i++) {
-                for (int p = 0; p < poses; p++) {
-                    System.arraycopy(n0, i * 3, storedNormal, (i * poses + p) * 3, 3);
-                }
+            texCoords[2 * keep + free] = (float) (sum / count);
+        }
+        if (target == null) {
+            return null;
+        }
+        for (int i = 0; i < tri.length; i++) {
+            if (target[tri[i]] >= 0) {
+                tri[i] = target[tri[i]];
             }
-            for (int t = 0; t < targets.size(); t++) {
-                int[] tv = targets.get(t).verticesView();
-                float[] nd = targets.get(t).normalDeltasView();
-                for (int i = 0; i < tv.length; i++) {
-                    for (int k = 0; k < 3; k++) {
-                        storedNormal[(tv[i] * poses + t + 1) * 3 + k] += nd[i * 3 + k];
-                    }
-                }
+        }
+        return texCoords;
+    }
+
+    /**
+     * Per pose, each position vertex's sum of the area-weighted normals of its input triangles: the
+     * input surface's orientation there, from its positions and winding (not from its stored
+     * normals, which a file may lack or have inverted); and the stored normals of every pose where
+     * they agree with it (0 where they do not).
+     *
+     * @param positions every pose's positions ({@link #loadPoses})
+     * @param mesh read only: the input triangles ({@code tri}), which of them count ({@code
+     *     triAlive}) and each vertex index's position vertex ({@code rep})
+     */
+    static InputNormals sumInputNormals(
+            PosePositions positions, Connectivity mesh, Mesh base, List<MorphTarget> targets) {
+        int[] tri = mesh.tri, rep = mesh.rep;
+        boolean[] triAlive = mesh.triAlive;
+        int nv = base.vertexCount(), poses = positions.count, nt = triAlive.length;
+        float[] inputNormal = new float[poses * nv * 3];
+        double[] n = new double[3];
+        for (int t = 0; t < nt; t++) {
+            if (!triAlive[t]) {
+                continue;
             }
             for (int p = 0; p < poses; p++) {
-                for (int i = 0; i < nv; i++) {
-                    int o = (i * poses + p) * 3, g = (rep[i] * poses + p) * 3;
-                    double dot = 0;
+                double len = positions.normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
+                for (int c = 0; c < 3; c++) {
+                    int o = (rep[tri[3 * t + c]] * poses + p) * 3;
                     for (int k = 0; k < 3; k++) {
-                        dot += storedNormal[o + k] * inputNormal[g + k];
-                    }
-                    if (!(dot > 0)) {
-                        storedNormal[o] = storedNormal[o + 1] = storedNormal[o + 2] = 0;
+                        inputNormal[o + k] += (float) (n[k] * len);
                     }
                 }
             }
-            return new float[][] {inputNormal, storedNormal};
         }
-
-        /** The position vertices with live triangles, ascending. */
-        int[] livePositionVertices() {
-            int n = 0;
-            for (int i = 0; i < nv; i++) {
-                if (rep[i] == i && vertexTriCount[i] > 0) {
-                    n++;
-                }
-            }
-            int[] list = new int[n];
-            n = 0;
-            for (int i = 0; i < nv; i++) {
-                if (rep[i] == i && vertexTriCount[i] > 0) {
-                    list[n++] = i;
-                }
-            }
-            return list;
-        }
-
-        /**
-         * Finds vertex pairs that meet in some pose but are distinct position vertices (closures).
-         * A sweep along a skewed axis per pose; pairs with more than one partner are locked.
-         *
-         * @param pos every pose's positions, as {@link #loadPoses} makes them
-         * @param list the position vertices to pair (ascending)
-         * @param tol the contact distance, model units (0 or less: no contacts)
-         * @param lock per vertex index, read and written: {@code LOCK_CONTACT} is or-ed into the
-         *     vertices of a contact group
-         * @return each vertex's partner, -1 for none
-         */
-        static int[] findContacts(double[] pos, int poses, int[] list, double tol, int[] lock) {
-            int nv = lock.length;
-            int[] partner = new int[nv];
-            Arrays.fill(partner, -1);
-            if (tol <= 0) {
-                return partner;
-            }
-            int reps = list.length;
-            long[] pairs = new long[16];
-            int pairCount = 0;
-            double[] key = new double[reps];
-            int[] order = new int[reps];
-            int[] sortScratch = new int[reps];
-            double tol2 = tol * tol;
-            // Pairs recorded per vertex, capped: a pose that squeezes many vertices onto one point
-            // would otherwise cost k² pairs; a vertex at the cap has several partners anyway.
-            final int cap = 4;
-            int[] recorded = new int[nv];
-            int[] known = new int[nv * cap];
-            boolean[] overflow = new boolean[nv];
+        // The stored normals, per pose, where they agree with the winding (a file's normals
+        // may be missing or inverted: those vertices are judged by the winding alone).
+        float[] n0 = base.normalsView();
+        float[] storedNormal = new float[poses * nv * 3];
+        for (int i = 0; i < nv; i++) {
             for (int p = 0; p < poses; p++) {
-                for (int k = 0; k < reps; k++) {
-                    int v = list[k];
-                    int o = (v * poses + p) * 3;
-                    key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
-                    order[k] = k;
+                System.arraycopy(n0, i * 3, storedNormal, (i * poses + p) * 3, 3);
+            }
+        }
+        for (int t = 0; t < targets.size(); t++) {
+            int[] tv = targets.get(t).verticesView();
+            float[] nd = targets.get(t).normalDeltasView();
+            for (int i = 0; i < tv.length; i++) {
+                for (int k = 0; k < 3; k++) {
+                    storedNormal[(tv[i] * poses + t + 1) * 3 + k] += nd[i * 3 + k];
                 }
-                sortByKey(order, sortScratch, key, 0, reps);
-                double reach = tol * 2.08;
-                for (int a = 0; a < reps; a++) {
-                    int ia = order[a];
-                    int va = list[ia];
-                    for (int b = a + 1;
-                            b < reps && key[order[b]] - key[ia] <= reach && !overflow[va];
-                            b++) {
-                        int vb = list[order[b]];
-                        int oa = (va * poses + p) * 3, ob = (vb * poses + p) * 3;
-                        double dx = pos[oa] - pos[ob];
-                        double dy = pos[oa + 1] - pos[ob + 1];
-                        double dz = pos[oa + 2] - pos[ob + 2];
-                        if (dx * dx + dy * dy + dz * dz <= tol2) {
-                            if (isKnown(known, recorded, va, vb, cap)) {
-                                continue;
-                            }
-                            if (recorded[va] == cap || recorded[vb] == cap) {
-                                overflow[va] = true;
-                                overflow[vb] = true;
-                                continue;
-                            }
-                            known[va * cap + recorded[va]++] = vb;
-                            known[vb * cap + recorded[vb]++] = va;
-                            if (pairCount == pairs.length) {
-                                pairs = Arrays.copyOf(pairs, pairCount * 2);
-                            }
-                            int lo = Math.min(va, vb), hi = Math.max(va, vb);
-                            pairs[pairCount++] = ((long) lo << 32) | hi;
+            }
+        }
+        for (int p = 0; p < poses; p++) {
+            for (int i = 0; i < nv; i++) {
+                int o = (i * poses + p) * 3, g = (rep[i] * poses + p) * 3;
+                double dot = 0;
+                for (int k = 0; k < 3; k++) {
+                    dot += storedNormal[o + k] * inputNormal[g + k];
+                }
+                if (!(dot > 0)) {
+                    storedNormal[o] = storedNormal[o + 1] = storedNormal[o + 2] = 0;
+                }
+            }
+        }
+        return new InputNormals(inputNormal, storedNormal);
+    }
+
+    /**
+     * Finds vertex pairs that meet in some pose but are distinct position vertices (closures). A
+     * sweep along a skewed axis per pose; pairs with more than one partner are locked.
+     *
+     * @param positions every pose's positions ({@link #loadPoses})
+     * @param list the position vertices to pair (ascending)
+     * @param tol the contact distance, model units (0 or less: no contacts)
+     * @param lock per vertex index, read and written: {@code LOCK_CONTACT} is or-ed into the
+     *     vertices of a contact group
+     * @return each vertex's partner, -1 for none
+     */
+    static int[] findContacts(PosePositions positions, int[] list, double tol, int[] lock) {
+        double[] pos = positions.xyz;
+        int poses = positions.count;
+        int nv = lock.length;
+        int[] partner = new int[nv];
+        Arrays.fill(partner, -1);
+        if (tol <= 0) {
+            return partner;
+        }
+        int reps = list.length;
+        long[] pairs = new long[16];
+        int pairCount = 0;
+        double[] key = new double[reps];
+        int[] order = new int[reps];
+        int[] sortScratch = new int[reps];
+        double tol2 = tol * tol;
+        // Pairs recorded per vertex, capped: a pose that squeezes many vertices onto one point
+        // would otherwise cost k² pairs; a vertex at the cap has several partners anyway.
+        final int cap = 4;
+        int[] recorded = new int[nv];
+        int[] known = new int[nv * cap];
+        boolean[] overflow = new boolean[nv];
+        for (int p = 0; p < poses; p++) {
+            for (int k = 0; k < reps; k++) {
+                int v = list[k];
+                int o = (v * poses + p) * 3;
+                key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
+                order[k] = k;
+            }
+            sortByKey(order, sortScratch, key, 0, reps);
+            double reach = tol * 2.08;
+            for (int a = 0; a < reps; a++) {
+                int ia = order[a];
+                int va = list[ia];
+                for (int b = a + 1;
+                        b < reps && key[order[b]] - key[ia] <= reach && !overflow[va];
+                        b++) {
+                    int vb = list[order[b]];
+                    int oa = (va * poses + p) * 3, ob = (vb * poses + p) * 3;
+                    double dx = pos[oa] - pos[ob];
+                    double dy = pos[oa + 1] - pos[ob + 1];
+                    double dz = pos[oa + 2] - pos[ob + 2];
+                    if (dx * dx + dy * dy + dz * dz <= tol2) {
+                        if (isKnown(known, recorded, va, vb, cap)) {
+                            continue;
                         }
+                        if (recorded[va] == cap || recorded[vb] == cap) {
+                            overflow[va] = true;
+                            overflow[vb] = true;
+                            continue;
+                        }
+                        known[va * cap + recorded[va]++] = vb;
+                        known[vb * cap + recorded[vb]++] = va;
+                        if (pairCount == pairs.length) {
+                            pairs = Arrays.copyOf(pairs, pairCount * 2);
+                        }
+                        int lo = Math.min(va, vb), hi = Math.max(va, vb);
+                        pairs[pairCount++] = ((long) lo << 32) | hi;
                     }
                 }
             }
-            Arrays.sort(pairs, 0, pairCount);
-            for (int v = 0; v < nv; v++) {
-                if (overflow[v]) {
-                    lock[v] |= LOCK_CONTACT;
-                }
+        }
+        Arrays.sort(pairs, 0, pairCount);
+        for (int v = 0; v < nv; v++) {
+            if (overflow[v]) {
+                lock[v] |= LOCK_CONTACT;
             }
-            int[] partnerCount = new int[nv];
-            long prev = -1;
+        }
+        int[] partnerCount = new int[nv];
+        long prev = -1;
+        for (int k = 0; k < pairCount; k++) {
+            if (pairs[k] == prev) {
+                continue;
+            }
+            prev = pairs[k];
+            int a = (int) (pairs[k] >>> 32), b = (int) pairs[k];
+            partnerCount[a]++;
+            partnerCount[b]++;
+            partner[a] = b;
+            partner[b] = a;
+        }
+        // A vertex meeting several others: lock its whole contact group (a lone partner of a
+        // locked vertex could not move either without opening a gap).
+        boolean changed = true;
+        while (changed) {
+            changed = false;
+            prev = -1;
             for (int k = 0; k < pairCount; k++) {
                 if (pairs[k] == prev) {
                     continue;
                 }
                 prev = pairs[k];
                 int a = (int) (pairs[k] >>> 32), b = (int) pairs[k];
-                partnerCount[a]++;
-                partnerCount[b]++;
-                partner[a] = b;
-                partner[b] = a;
-            }
-            // A vertex meeting several others: lock its whole contact group (a lone partner of a
-            // locked vertex could not move either without opening a gap).
-            boolean changed = true;
-            while (changed) {
-                changed = false;
-                prev = -1;
-                for (int k = 0; k < pairCount; k++) {
-                    if (pairs[k] == prev) {
-                        continue;
-                    }
-                    prev = pairs[k];
-                    int a = (int) (pairs[k] >>> 32), b = (int) pairs[k];
-                    boolean la = partnerCount[a] > 1 || (lock[a] & LOCK_CONTACT) != 0;
-                    boolean lb = partnerCount[b] > 1 || (lock[b] & LOCK_CONTACT) != 0;
-                    if ((la || lb) && ((lock[a] & lock[b] & LOCK_CONTACT) == 0)) {
-                        lock[a] |= LOCK_CONTACT;
-                        lock[b] |= LOCK_CONTACT;
-                        changed = true;
-                    }
-                }
-            }
-            return partner;
-        }
-
-        /**
-         * Sorts order[from, to) by (key, index) as {@code Double.compare} orders keys: a stable
-         * merge sort on primitives (the entries start in index order, so ties stay by index).
-         */
-        private static void sortByKey(int[] order, int[] scratch, double[] key, int from, int to) {
-            if (to - from < 16) {
-                for (int i = from + 1; i < to; i++) {
-                    int x = order[i];
-                    int j = i;
-                    while (j > from && Double.compare(key[order[j - 1]], key[x]) > 0) {
-                        order[j] = order[j - 1];
-                        j--;
-                    }
-                    order[j] = x;
-                }
-                return;
-            }
-            int mid = (from + to) >>> 1;
-            sortByKey(order, scratch, key, from, mid);
-            sortByKey(order, scratch, key, mid, to);
-            System.arraycopy(order, from, scratch, from, to - from);
-            int i = from, j = mid, k = from;
-            while (i < mid && j < to) {
-                order[k++] =
-                        Double.compare(key[scratch[j]], key[scratch[i]]) < 0
-                                ? scratch[j++]
-                                : scratch[i++];
-            }
-            while (i < mid) {
-                order[k++] = scratch[i++];
-            }
-            while (j < to) {
-                order[k++] = scratch[j++];
-            }
-        }
-
-        private static boolean isKnown(int[] known, int[] recorded, int a, int b, int cap) {
-            for (int q = 0; q < recorded[a]; q++) {
-                if (known[a * cap + q] == b) {
-                    return true;
-                }
-            }
-            return false;
-        }
-
-        /**
-         * Sorts position vertices into kinds by their <em>feature edges</em> (an edge with one
-         * triangle, with more than two, between two parts, with different vertex indices on its two
-         * sides, or inconsistently oriented): none is an interior vertex; exactly two is a vertex
-         * on a seam, part border or open border (the three are treated alike: it moves only along
-         * them); any other number is a corner and locked. Also locked: user locks, feature-point
-         * vertices, ends of non-manifold edges and bow-tie vertices. The kinds are re-derived from
-         * the live triangles whenever a vertex is ranked, so they stay right as collapses change
-         * the mesh.
-         */
-        void classifyVertices() {
-            for (int v : options.lockedVertices) {
-                lock[rep[v]] |= LOCK_USER;
-            }
-            for (FeaturePoint fp : input.featurePoints().values()) {
-                lock[rep[fp.vertex()]] |= LOCK_FEATURE_POINT;
-            }
-            for (int u = 0; u < nv; u++) {
-                if (rep[u] != u || vertexTriCount[u] == 0) {
-                    continue;
-                }
-                ring(u, ringU);
-                if (ringU.nonManifold) {
-                    lock[u] |= LOCK_NON_MANIFOLD;
-                    for (int k = 0; k < ringU.size; k++) {
-                        if (ringU.triangles[k] > 2) {
-                            lock[ringU.vertex[k]] |= LOCK_NON_MANIFOLD;
-                            if (u < ringU.vertex[k]) {
-                                nonManifoldEdges++;
-                            }
-                        }
-                    }
-                }
-                if ((ringU.features != 0 && ringU.features != 2) || !singleFan(u)) {
-                    lock[u] |= LOCK_COMPLEX;
+                boolean la = partnerCount[a] > 1 || (lock[a] & LOCK_CONTACT) != 0;
+                boolean lb = partnerCount[b] > 1 || (lock[b] & LOCK_CONTACT) != 0;
+                if ((la || lb) && ((lock[a] & lock[b] & LOCK_CONTACT) == 0)) {
+                    lock[a] |= LOCK_CONTACT;
+                    lock[b] |= LOCK_CONTACT;
+                    changed = true;
                 }
             }
         }
+        return partner;
+    }
 
-        /** Whether the triangles around u form one edge-connected fan (no bow-tie vertex). */
-        private boolean singleFan(int u) {
-            int n = vertexTriCount[u];
-            int[] list = vertexTris[u];
-            int[] group = new int[n];
-            for (int k = 0; k < n; k++) {
-                group[k] = k;
+    /**
+     * Sorts order[from, to) by (key, index) as {@code Double.compare} orders keys: a stable merge
+     * sort on primitives (the entries start in index order, so ties stay by index).
+     */
+    private static void sortByKey(int[] order, int[] scratch, double[] key, int from, int to) {
+        if (to - from < 16) {
+            for (int i = from + 1; i < to; i++) {
+                int x = order[i];
+                int j = i;
+                while (j > from && Double.compare(key[order[j - 1]], key[x]) > 0) {
+                    order[j] = order[j - 1];
+                    j--;
+                }
+                order[j] = x;
             }
-            boolean merged = true;
-            while (merged) {
-                merged = false;
-                for (int a = 0; a < n; a++) {
-                    for (int b = a + 1; b < n; b++) {
-                        if (group[a] != group[b] && shareEdgeAt(u, list[a], list[b])) {
-                            int g = Math.min(group[a], group[b]);
-                            group[a] = g;
-                            group[b] = g;
-                            merged = true;
+            return;
+        }
+        int mid = (from + to) >>> 1;
+        sortByKey(order, scratch, key, from, mid);
+        sortByKey(order, scratch, key, mid, to);
+        System.arraycopy(order, from, scratch, from, to - from);
+        int i = from, j = mid, k = from;
+        while (i < mid && j < to) {
+            order[k++] =
+                    Double.compare(key[scratch[j]], key[scratch[i]]) < 0
+                            ? scratch[j++]
+                            : scratch[i++];
+        }
+        while (i < mid) {
+            order[k++] = scratch[i++];
+        }
+        while (j < to) {
+            order[k++] = scratch[j++];
+        }
+    }
+
+    private static boolean isKnown(int[] known, int[] recorded, int a, int b, int cap) {
+        for (int q = 0; q < recorded[a]; q++) {
+            if (known[a * cap + q] == b) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Sorts position vertices into kinds by their <em>feature edges</em> (an edge with one
+     * triangle, with more than two, between two parts, with different vertex indices on its two
+     * sides, or inconsistently oriented): none is an interior vertex; exactly two is a vertex on a
+     * seam, part border or open border (the three are treated alike: it moves only along them); any
+     * other number is a corner and locked. Also locked: user locks, feature-point vertices, ends of
+     * non-manifold edges and bow-tie vertices. The kinds are re-derived from the live triangles
+     * whenever a vertex is ranked, so they stay right as collapses change the mesh.
+     *
+     * @param mesh read only
+     * @param contactLocks {@link #findContacts}' locks, read only (the result has a copy)
+     * @param partner {@link #findContacts}' partners, taken over by the result
+     */
+    static VertexKinds classifyVertices(
+            Connectivity mesh,
+            int[] userLocks,
+            Collection<FeaturePoint> featurePoints,
+            int[] contactLocks,
+            int[] partner) {
+        int[] lock = contactLocks.clone();
+        int[] rep = mesh.rep;
+        for (int v : userLocks) {
+            lock[rep[v]] |= LOCK_USER;
+        }
+        for (FeaturePoint fp : featurePoints) {
+            lock[rep[fp.vertex()]] |= LOCK_FEATURE_POINT;
+        }
+        int nonManifoldEdges = 0;
+        VertexRing ring = new VertexRing();
+        for (int u = 0; u < mesh.vertexCount; u++) {
+            if (!mesh.isLivePosition(u)) {
+                continue;
+            }
+            mesh.ring(u, ring);
+            if (ring.nonManifold) {
+                lock[u] |= LOCK_NON_MANIFOLD;
+                for (int k = 0; k < ring.size; k++) {
+                    if (ring.triangles[k] > 2) {
+                        lock[ring.vertex[k]] |= LOCK_NON_MANIFOLD;
+                        if (u < ring.vertex[k]) {
+                            nonManifoldEdges++;
                         }
                     }
                 }
             }
-            for (int k = 1; k < n; k++) {
-                if (group[k] != group[0]) {
-                    return false;
-                }
+            if ((ring.features != 0 && ring.features != 2) || !mesh.singleFan(u)) {
+                lock[u] |= LOCK_COMPLEX;
             }
-            return true;
         }
+        return new VertexKinds(lock, partner, nonManifoldEdges);
+    }
 
-        private boolean shareEdgeAt(int u, int t1, int t2) {
-            for (int c1 = 0; c1 < 3; c1++) {
-                int r1 = rep[tri[3 * t1 + c1]];
-                if (r1 == u) {
+    /** Each part's error weight ({@link Options#partWeight}), by part index. */
+    private static double[] partWeights(Mesh base, Options options) {
+        double[] partWeight = new double[base.parts().size()];
+        for (int i = 0; i < partWeight.length; i++) {
+            partWeight[i] = options.partWeight(base.parts().get(i).name());
+        }
+        return partWeight;
+    }
+
+    /**
+     * Per pose (the first {@code errorPoses}: all when morph-aware, the neutral only otherwise):
+     * area-weighted plane quadrics of the triangles, constraint planes on feature edges, and the
+     * tie-breaking point quadric in the neutral ({@link PoseQuadrics} has the algebra).
+     *
+     * <p>Every listed triangle counts, alive or not: a degenerate one adds nothing (zero normal),
+     * and the planes of a dropped part keep its border vertices where they are.
+     *
+     * @param mesh read only
+     * @param partWeight each part's error weight
+     * @param preserveBoundaries whether open borders get constraint planes
+     */
+    static PoseQuadrics computePoseQuadrics(
+            PosePositions positions,
+            int errorPoses,
+            Connectivity mesh,
+            double[] partWeight,
+            boolean preserveBoundaries) {
+        int nv = mesh.vertexCount, nt = mesh.triAlive.length;
+        int[] tri = mesh.tri, rep = mesh.rep, triPart = mesh.triPart;
+        PoseQuadrics quadrics = new PoseQuadrics(nv, errorPoses);
+        double[] quadric = quadrics.quadric;
+        double[] vertexArea = quadrics.vertexArea;
+        PosePositions x = positions;
+        double[] n = new double[3];
+        for (int t = 0; t < nt; t++) {
+            for (int p = 0; p < errorPoses; p++) {
+                int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+                double len = x.normal(p, a, b, c, n);
+                if (len == 0) {
                     continue;
                 }
-                for (int c2 = 0; c2 < 3; c2++) {
-                    if (rep[tri[3 * t2 + c2]] == r1) {
-                        return true;
-                    }
+                double area = len / 2;
+                double d = -(n[0] * x.x(p, a) + n[1] * x.y(p, a) + n[2] * x.z(p, a));
+                for (int k = 0; k < 3; k++) {
+                    quadrics.addPlane(
+                            p,
+                            rep[tri[3 * t + k]],
+                            n[0],
+                            n[1],
+                            n[2],
+                            d,
+                            area * partWeight[triPart[t]]);
                 }
-            }
-            return false;
-        }
-
-        /** Fills {@code r} with the one-ring of position vertex u from its live triangles. */
-        private void ring(int u, Ring r) {
-            r.size = 0;
-            int[] list = vertexTris[u];
-            for (int k = 0; k < vertexTriCount[u]; k++) {
-                int t = list[k];
-                int c = cornerOf(t, u);
-                int self = tri[3 * t + c];
-                int next = tri[3 * t + (c + 1) % 3];
-                int prev = tri[3 * t + (c + 2) % 3];
-                r.add(rep[next], triPart[t], self, next, true);
-                r.add(rep[prev], triPart[t], self, prev, false);
-            }
-            r.finish();
-        }
-
-        private int cornerOf(int t, int r) {
-            for (int c = 0; c < 3; c++) {
-                if (rep[tri[3 * t + c]] == r) {
-                    return c;
-                }
-            }
-            return -1;
-        }
-
-        /**
-         * Per pose (all poses when morph-aware, the neutral only otherwise): area-weighted plane
-         * quadrics of the triangles, constraint planes on feature edges, and the tie-breaking point
-         * quadric in the neutral.
-         *
-         * <p>Garland-Heckbert: for a plane n·x + d = 0 (|n| = 1) the squared distance of x is x̄ᵀ K
-         * x̄ with K = [n nᵀ, n d; n dᵀ, d²], x̄ = (x, 1); K is stored as its 10 distinct
-         * coefficients and summed per vertex, weighted by the triangle's area.
-         */
-        void computePoseQuadrics() {
-            quadric = new double[errorPoses * nv * 10];
-            selfCost = new double[errorPoses * nv];
-            selfCostValid = new boolean[nv];
-            quadricChanged = new int[nv];
-            vertexArea = new double[nv];
-            double[] n = new double[3];
-            double[] partWeight = new double[base.parts().size()];
-            for (int i = 0; i < partWeight.length; i++) {
-                partWeight[i] = options.partWeight(base.parts().get(i).name());
-            }
-            for (int t = 0; t < nt; t++) {
-                for (int p = 0; p < errorPoses; p++) {
-                    int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
-                    double len = normal(p, a, b, c, n);
-                    if (len == 0) {
-                        continue;
-                    }
-                    double area = len / 2;
-                    double d = -(n[0] * px(p, a) + n[1] * py(p, a) + n[2] * pz(p, a));
+                if (p == 0) {
                     for (int k = 0; k < 3; k++) {
-                        addPlane(
-                                p,
-                                rep[tri[3 * t + k]],
-                                n[0],
-                                n[1],
-                                n[2],
-                                d,
-                                area * partWeight[triPart[t]]);
-                    }
-                    if (p == 0) {
-                        for (int k = 0; k < 3; k++) {
-                            vertexArea[rep[tri[3 * t + k]]] += area / 3;
-                        }
+                        vertexArea[rep[tri[3 * t + k]]] += area / 3;
                     }
                 }
-            }
-            // Constraint planes along feature edges: through the edge, perpendicular to each of
-            // its triangles, weighted by edge length² so they scale like the area terms.
-            for (int u = 0; u < nv; u++) {
-                if (rep[u] != u || vertexTriCount[u] == 0) {
-                    continue;
-                }
-                ring(u, ringV);
-                if (ringV.features == 0) {
-                    continue;
-                }
-                for (int k = 0; k < vertexTriCount[u]; k++) {
-                    int t = vertexTris[u][k];
-                    int c = cornerOf(t, u);
-                    int a = tri[3 * t + c];
-                    int b = tri[3 * t + (c + 1) % 3];
-                    int w = rep[b];
-                    int e = ringV.indexOf(w);
-                    if (e < 0 || !ringV.feature[e]) {
-                        continue;
-                    }
-                    if (ringV.open[e] && !options.preserveBoundaries) {
-                        continue;
-                    }
-                    for (int p = 0; p < errorPoses; p++) {
-                        if (normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n) == 0) {
-                            continue;
-                        }
-                        double ex = px(p, b) - px(p, a), ey = py(p, b) - py(p, a);
-                        double ez = pz(p, b) - pz(p, a);
-                        double mx = ey * n[2] - ez * n[1];
-                        double my = ez * n[0] - ex * n[2];
-                        double mz = ex * n[1] - ey * n[0];
-                        double ml = Math.sqrt(mx * mx + my * my + mz * mz);
-                        if (ml == 0) {
-                            continue;
-                        }
-                        mx /= ml;
-                        my /= ml;
-                        mz /= ml;
-                        double d = -(mx * px(p, a) + my * py(p, a) + mz * pz(p, a));
-                        double weight =
-                                BORDER_WEIGHT
-                                        * (ex * ex + ey * ey + ez * ez)
-                                        * partWeight[triPart[t]];
-                        addPlane(p, u, mx, my, mz, d, weight);
-                        addPlane(p, w, mx, my, mz, d, weight);
-                    }
-                }
-            }
-            for (int u = 0; u < nv; u++) {
-                if (rep[u] != u) {
-                    continue;
-                }
-                double w = REGULARIZATION * vertexArea[u];
-                double x = px(0, u), y = py(0, u), z = pz(0, u);
-                int q = u * errorPoses * 10;
-                quadric[q] += w;
-                quadric[q + 1] += w;
-                quadric[q + 2] += w;
-                quadric[q + 6] -= w * x;
-                quadric[q + 7] -= w * y;
-                quadric[q + 8] -= w * z;
-                quadric[q + 9] += w * (x * x + y * y + z * z);
             }
         }
-
-        private void addPlane(int p, int r, double a, double b, double c, double d, double w) {
-            int q = (r * errorPoses + p) * 10;
-            quadric[q] += w * a * a;
-            quadric[q + 1] += w * b * b;
-            quadric[q + 2] += w * c * c;
-            quadric[q + 3] += w * a * b;
-            quadric[q + 4] += w * a * c;
-            quadric[q + 5] += w * b * c;
-            quadric[q + 6] += w * a * d;
-            quadric[q + 7] += w * b * d;
-            quadric[q + 8] += w * c * d;
-            quadric[q + 9] += w * d * d;
-        }
-
-        /**
-         * (Q_u + Q_v)(x_v) summed over the error poses: the Garland-Heckbert collapse cost.
-         * Q_v(x_v) depends on v alone and is kept per pose until v's quadric changes ({@link
-         * #apply}).
-         */
-        private double collapseCost(int u, int v) {
-            if (!selfCostValid[v]) {
+        // Constraint planes along feature edges: through the edge, perpendicular to each of
+        // its triangles, weighted by edge length² so they scale like the area terms.
+        VertexRing ring = new VertexRing();
+        for (int u = 0; u < nv; u++) {
+            if (!mesh.isLivePosition(u)) {
+                continue;
+            }
+            mesh.ring(u, ring);
+            if (ring.features == 0) {
+                continue;
+            }
+            for (int k = 0; k < mesh.vertexTriCount[u]; k++) {
+                int t = mesh.vertexTris[u][k];
+                int c = mesh.cornerOf(t, u);
+                int a = tri[3 * t + c];
+                int b = tri[3 * t + (c + 1) % 3];
+                int w = rep[b];
+                int e = ring.indexOf(w);
+                if (e < 0 || !ring.feature[e]) {
+                    continue;
+                }
+                if (ring.open[e] && !preserveBoundaries) {
+                    continue;
+                }
                 for (int p = 0; p < errorPoses; p++) {
-                    int q = (v * errorPoses + p) * 10, o = (v * poses + p) * 3;
-                    selfCost[v * errorPoses + p] = quadricAt(q, pos[o], pos[o + 1], pos[o + 2]);
-                }
-                selfCostValid[v] = true;
-            }
-            double sum = 0;
-            for (int p = 0; p < errorPoses; p++) {
-                int o = (v * poses + p) * 3;
-                double e = 0;
-                e += quadricAt((u * errorPoses + p) * 10, pos[o], pos[o + 1], pos[o + 2]);
-                e += selfCost[v * errorPoses + p];
-                sum += Math.max(e, 0);
-            }
-            return sum;
-        }
-
-        /** The quadric at {@code q} evaluated at (x, y, z). */
-        private double quadricAt(int q, double x, double y, double z) {
-            return quadric[q] * x * x
-                    + quadric[q + 1] * y * y
-                    + quadric[q + 2] * z * z
-                    + 2
-                            * (quadric[q + 3] * x * y
-                                    + quadric[q + 4] * x * z
-                                    + quadric[q + 5] * y * z
-                                    + quadric[q + 6] * x
-                                    + quadric[q + 7] * y
-                                    + quadric[q + 8] * z)
-                    + quadric[q + 9];
-        }
-
-        private double px(int p, int i) {
-            return pos[(i * poses + p) * 3];
-        }
-
-        private double py(int p, int i) {
-            return pos[(i * poses + p) * 3 + 1];
-        }
-
-        private double pz(int p, int i) {
-            return pos[(i * poses + p) * 3 + 2];
-        }
-
-        /** Writes the unit normal of (a, b, c) in pose p into n and returns |cross|, or 0. */
-        private double normal(int p, int a, int b, int c, double[] n) {
-            return normal(pos, poses, p, a, b, c, n);
-        }
-
-        private static double normal(
-                double[] pos, int poses, int p, int a, int b, int c, double[] n) {
-            int ia = (a * poses + p) * 3, ib = (b * poses + p) * 3, ic = (c * poses + p) * 3;
-            double ux = pos[ib] - pos[ia], uy = pos[ib + 1] - pos[ia + 1];
-            double uz = pos[ib + 2] - pos[ia + 2];
-            double vx = pos[ic] - pos[ia], vy = pos[ic + 1] - pos[ia + 1];
-            double vz = pos[ic + 2] - pos[ia + 2];
-            double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-            double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-            if (len == 0) {
-                return 0;
-            }
-            n[0] = nx / len;
-            n[1] = ny / len;
-            n[2] = nz / len;
-            return len;
-        }
-
-        /** Pushes every allowed collapse of every position vertex. */
-        void rankEdgeCollapses() {
-            for (int u = 0; u < nv; u++) {
-                if (rep[u] == u && vertexTriCount[u] > 0) {
-                    pushCandidates(u);
-                }
-            }
-        }
-
-        /**
-         * The collapses u may take: an interior vertex into any neighbour; a vertex on a seam, part
-         * border or open border (exactly two feature edges) only along them; locked and corner
-         * vertices none. A partnered vertex only into a partnered neighbour, with its partner
-         * following (the cost counts both).
-         */
-        private void pushCandidates(int u) {
-            int n = 0;
-            if (!removed[u] && lock[u] == 0) {
-                ring(u, ringU);
-                if (ringU.features == 0 || ringU.features == 2) {
-                    for (int k = 0; k < ringU.size; k++) {
-                        if (ringU.features == 2 && !ringU.feature[k]) {
-                            continue;
-                        }
-                        int v = ringU.vertex[k];
-                        int pu = partner[u], pv = pu >= 0 ? partner[v] : -1;
-                        if (pu >= 0
-                                && (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv])) {
-                            continue;
-                        }
-                        // The cost depends on the quadrics of u, v and their partners alone: u's
-                        // previous list still has it when none of them changed since.
-                        int since =
-                                Math.max(
-                                        Math.max(quadricChanged[u], quadricChanged[v]),
-                                        pu >= 0
-                                                ? Math.max(quadricChanged[pu], quadricChanged[pv])
-                                                : 0);
-                        double cost = queue.listed(u, v, since);
-                        if (Double.isNaN(cost)) {
-                            cost = collapseCost(u, v);
-                            if (pu >= 0) {
-                                cost += collapseCost(pu, pv);
-                            }
-                        }
-                        if (n == candidateTo.length) {
-                            candidateTo = Arrays.copyOf(candidateTo, 2 * n);
-                            candidateCost = Arrays.copyOf(candidateCost, 2 * n);
-                        }
-                        candidateTo[n] = v;
-                        candidateCost[n++] = cost;
-                    }
-                }
-            }
-            queue.set(u, candidateTo, candidateCost, n, collapses);
-        }
-
-        /**
-         * Takes collapses cheapest first and applies the valid ones until the budget is met. A
-         * vertex whose neighbourhood or quadric changed was re-ranked (its list replaced); a
-         * candidate found invalid is dropped until then. Collapses that would undershoot the budget
-         * by more than the tolerance are skipped, so the count lands within it.
-         */
-        void collapseEdges() {
-            int target = options.targetTriangles;
-            int low = target - tolerance;
-            while (liveTriangles > target && !queue.isEmpty()) {
-                int u = queue.topFrom(), v = queue.topTo();
-                double cost = queue.topCost();
-                queue.advance();
-                if (removed[u] || removed[v]) {
-                    continue;
-                }
-                int pu = partner[u];
-                int pv = pu >= 0 ? partner[v] : -1;
-                if (!canCollapse(u, v, edgeWedges)) {
-                    continue;
-                }
-                int removes = trianglesOnEdge(u, v);
-                if (pu >= 0) {
-                    if (pv < 0 || removed[pu] || removed[pv] || !independent(u, v, pu, pv)) {
+                    if (x.normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n) == 0) {
                         continue;
                     }
-                    if (!canCollapse(pu, pv, partnerWedges)) {
+                    double ex = x.x(p, b) - x.x(p, a), ey = x.y(p, b) - x.y(p, a);
+                    double ez = x.z(p, b) - x.z(p, a);
+                    double mx = ey * n[2] - ez * n[1];
+                    double my = ez * n[0] - ex * n[2];
+                    double mz = ex * n[1] - ey * n[0];
+                    double ml = Math.sqrt(mx * mx + my * my + mz * mz);
+                    if (ml == 0) {
                         continue;
                     }
-                    removes += trianglesOnEdge(pu, pv);
-                }
-                if (liveTriangles - removes < low) {
-                    continue;
-                }
-                // The pairs are independent (no shared ring), so collapsing (u, v) leaves the
-                // partner's triangles and thus its wedge map as canCollapse found them.
-                apply(u, v, edgeWedges);
-                pushCandidates(u); // removed: no candidates left
-                if (pu >= 0) {
-                    apply(pu, pv, partnerWedges);
-                    pushCandidates(pu);
-                }
-                double covered = vertexArea[v] + (pu >= 0 ? vertexArea[pv] : 0);
-                largestError =
-                        Math.max(
-                                largestError,
-                                Math.sqrt(cost / Math.max(covered, 1e-300) / errorPoses));
-                collapses++;
-                if (TRACE) {
-                    System.err.printf(
-                            "collapse %d -> %d (partner %d -> %d) cost %.3g, %d triangles left%n",
-                            u, v, pu, pv, cost, liveTriangles);
-                }
-                refresh(v);
-                if (pu >= 0) {
-                    refresh(pv);
+                    mx /= ml;
+                    my /= ml;
+                    mz /= ml;
+                    double d = -(mx * x.x(p, a) + my * x.y(p, a) + mz * x.z(p, a));
+                    double weight =
+                            BORDER_WEIGHT * (ex * ex + ey * ey + ez * ez) * partWeight[triPart[t]];
+                    quadrics.addPlane(p, u, mx, my, mz, d, weight);
+                    quadrics.addPlane(p, w, mx, my, mz, d, weight);
                 }
             }
-            String drop =
-                    dropped == 0 ? "" : " (" + dropped + " degenerate input triangles dropped)";
-            if (droppedPart.length > 0 && droppedPartTriangles > 0) {
-                StringBuilder names = new StringBuilder();
-                for (int pi = 0; pi < droppedPart.length; pi++) {
-                    if (droppedPart[pi]) {
-                        names.append(names.length() == 0 ? "" : ", ")
-                                .append(base.parts().get(pi).name());
+        }
+        for (int u = 0; u < nv; u++) {
+            if (rep[u] != u) {
+                continue;
+            }
+            double w = REGULARIZATION * vertexArea[u];
+            double px = x.x(0, u), py = x.y(0, u), pz = x.z(0, u);
+            int q = u * errorPoses * 10;
+            quadric[q] += w;
+            quadric[q + 1] += w;
+            quadric[q + 2] += w;
+            quadric[q + 6] -= w * px;
+            quadric[q + 7] -= w * py;
+            quadric[q + 8] -= w * pz;
+            quadric[q + 9] += w * (px * px + py * py + pz * pz);
+        }
+        return quadrics;
+    }
+
+    /**
+     * Lists every allowed collapse of every position vertex: the queue the collapses start from.
+     */
+    static CollapseQueue rankEdgeCollapses(
+            Connectivity mesh, VertexKinds kinds, PoseQuadrics quadrics, PosePositions positions) {
+        CollapseQueue queue = new CollapseQueue(mesh.vertexCount);
+        Scratch scratch = new Scratch();
+        for (int u = 0; u < mesh.vertexCount; u++) {
+            if (mesh.isLivePosition(u)) {
+                pushCandidates(u, mesh, kinds, quadrics, positions, 0, queue, scratch);
+            }
+        }
+        return queue;
+    }
+
+    /**
+     * Replaces u's list in the queue by the collapses u may take now: an interior vertex into any
+     * neighbour; a vertex on a seam, part border or open border (exactly two feature edges) only
+     * along them; locked and corner vertices none. A partnered vertex only into a partnered
+     * neighbour, with its partner following (the cost counts both).
+     *
+     * @param mesh read only
+     * @param kinds read only
+     * @param quadrics read, and its self-cost cache filled
+     * @param collapses the collapse count, which stamps the list
+     * @param queue u's list is replaced
+     */
+    private static void pushCandidates(
+            int u,
+            Connectivity mesh,
+            VertexKinds kinds,
+            PoseQuadrics quadrics,
+            PosePositions positions,
+            int collapses,
+            CollapseQueue queue,
+            Scratch scratch) {
+        int[] partner = kinds.partner;
+        boolean[] removed = mesh.removed;
+        int[] changed = quadrics.changed;
+        int n = 0;
+        if (!removed[u] && kinds.lock[u] == 0) {
+            VertexRing ring = scratch.u;
+            mesh.ring(u, ring);
+            if (ring.features == 0 || ring.features == 2) {
+                for (int k = 0; k < ring.size; k++) {
+                    if (ring.features == 2 && !ring.feature[k]) {
+                        continue;
                     }
-                }
-                drop += " (parts left out: " + names + ")";
-            }
-            if (Math.abs(liveTriangles - target) <= tolerance) {
-                note =
-                        liveTriangles
-                                + " triangles for a target of "
-                                + target
-                                + " after "
-                                + collapses
-                                + " collapses"
-                                + drop;
-            } else {
-                note =
-                        "best effort: stopped at "
-                                + liveTriangles
-                                + " triangles for a target of "
-                                + target
-                                + "; every remaining collapse is blocked by locked vertices,"
-                                + " borders, seams, closures or fold checks"
-                                + drop;
-            }
-        }
-
-        /** Re-ranks the kept vertex, its ring and their partners after a collapse into v. */
-        private void refresh(int v) {
-            ring(v, ringW);
-            int n = ringW.size;
-            int[] around = Arrays.copyOf(ringW.vertex, n + 1);
-            around[n] = v;
-            Arrays.sort(around);
-            for (int w : around) {
-                bump(w);
-                if (partner[w] >= 0) {
-                    bump(partner[w]);
-                }
-            }
-        }
-
-        private void bump(int w) {
-            pushCandidates(w);
-        }
-
-        private int trianglesOnEdge(int u, int v) {
-            int n = 0;
-            for (int k = 0; k < vertexTriCount[u]; k++) {
-                if (cornerOf(vertexTris[u][k], v) >= 0) {
-                    n++;
-                }
-            }
-            return n;
-        }
-
-        /** A coupled collapse must not touch the other pair's neighbourhood. */
-        private boolean independent(int u, int v, int pu, int pv) {
-            if (pu == u || pu == v || pv == u || pv == v) {
-                return false;
-            }
-            ring(u, ringU);
-            ring(v, ringV);
-            return ringU.indexOf(pu) < 0
-                    && ringU.indexOf(pv) < 0
-                    && ringV.indexOf(pu) < 0
-                    && ringV.indexOf(pv) < 0;
-        }
-
-        /**
-         * Whether u may collapse into v now: direction allowed by the vertex kinds, the link
-         * condition (every common neighbour is the apex of a triangle on the edge), no apex left
-         * with too few edges, a consistent wedge map, and no triangle of u's fan degenerate or
-         * turned over in any pose. A check: it changes nothing of the mesh or the queue; it writes
-         * only the ring scratch and {@code wedges}, which receives u's wedge map for {@link #apply}
-         * (valid when it returns true).
-         */
-        private boolean canCollapse(int u, int v, WedgeMap wedges) {
-            if (lock[u] != 0) {
-                return false;
-            }
-            ring(u, ringU);
-            int e = ringU.indexOf(v);
-            if (e < 0 || (ringU.features != 0 && ringU.features != 2)) {
-                return false;
-            }
-            if (ringU.features == 2 && !ringU.feature[e]) {
-                return false;
-            }
-            ring(v, ringV);
-            for (int k = 0; k < ringU.size; k++) {
-                int w = ringU.vertex[k];
-                if (w == v || ringV.indexOf(w) < 0) {
-                    continue;
-                }
-                if (!isApex(u, v, w)) {
-                    return false;
-                }
-                ring(w, ringW);
-                if (ringW.size <= 2 || (ringW.size <= 3 && ringW.opens == 0)) {
-                    return false;
-                }
-            }
-            // Wedge map: each vertex index of u goes to the index of v it shares a triangle with.
-            wedges.clear();
-            int[] list = vertexTris[u];
-            for (int k = 0; k < vertexTriCount[u]; k++) {
-                int t = list[k];
-                int cv = cornerOf(t, v);
-                if (cv < 0) {
-                    continue;
-                }
-                int from = tri[3 * t + cornerOf(t, u)];
-                int to = tri[3 * t + cv];
-                int m = wedges.find(from);
-                if (m >= 0) {
-                    if (wedges.to[m] != to) {
-                        return false;
+                    int v = ring.vertex[k];
+                    int pu = partner[u], pv = pu >= 0 ? partner[v] : -1;
+                    if (pu >= 0 && (pv < 0 || pv == u || pv == pu || removed[pu] || removed[pv])) {
+                        continue;
                     }
-                } else {
-                    wedges.add(from, to);
+                    // The cost depends on the quadrics of u, v and their partners alone: u's
+                    // previous list still has it when none of them changed since.
+                    int since =
+                            Math.max(
+                                    Math.max(changed[u], changed[v]),
+                                    pu >= 0 ? Math.max(changed[pu], changed[pv]) : 0);
+                    double cost = queue.listed(u, v, since);
+                    if (Double.isNaN(cost)) {
+                        cost = quadrics.collapseCost(u, v, positions);
+                        if (pu >= 0) {
+                            cost += quadrics.collapseCost(pu, pv, positions);
+                        }
+                    }
+                    if (n == scratch.candidateTo.length) {
+                        scratch.candidateTo = Arrays.copyOf(scratch.candidateTo, 2 * n);
+                        scratch.candidateCost = Arrays.copyOf(scratch.candidateCost, 2 * n);
+                    }
+                    scratch.candidateTo[n] = v;
+                    scratch.candidateCost[n++] = cost;
                 }
             }
-            double minCross = 2 * DEGENERATE_AREA * diag * diag;
-            for (int k = 0; k < vertexTriCount[u]; k++) {
-                int t = list[k];
-                if (cornerOf(t, v) >= 0) {
+        }
+        queue.set(u, scratch.candidateTo, scratch.candidateCost, n, collapses);
+    }
+
+    /**
+     * Takes collapses cheapest first and applies the valid ones until the budget is met. A vertex
+     * whose neighbourhood or quadric changed is re-ranked (its list replaced); a candidate found
+     * invalid is dropped until then. Collapses that would undershoot the budget by more than the
+     * tolerance are skipped, so the count lands within it.
+     *
+     * @param mesh changed by each collapse
+     * @param kinds read only
+     * @param quadrics summed by each collapse
+     * @param positions read only
+     * @param normals read only (the fold check's reference)
+     * @param queue consumed and re-ranked
+     */
+    static Collapses collapseEdges(
+            Connectivity mesh,
+            VertexKinds kinds,
+            PoseQuadrics quadrics,
+            PosePositions positions,
+            InputNormals normals,
+            double diag,
+            CollapseQueue queue,
+            int target,
+            int tolerance) {
+        int low = target - tolerance;
+        boolean[] removed = mesh.removed;
+        int[] partner = kinds.partner;
+        Scratch scratch = new Scratch();
+        WedgeMap edgeWedges = new WedgeMap();
+        WedgeMap partnerWedges = new WedgeMap();
+        int collapses = 0;
+        double largestError = 0;
+        while (mesh.liveTriangles > target && !queue.isEmpty()) {
+            int u = queue.topFrom(), v = queue.topTo();
+            double cost = queue.topCost();
+            queue.advance();
+            if (removed[u] || removed[v]) {
+                continue;
+            }
+            int pu = partner[u];
+            int pv = pu >= 0 ? partner[v] : -1;
+            if (!canCollapse(
+                    u, v, mesh, kinds.lock, positions, normals, diag, scratch, edgeWedges)) {
+                continue;
+            }
+            int removes = mesh.trianglesOnEdge(u, v);
+            if (pu >= 0) {
+                if (pv < 0
+                        || removed[pu]
+                        || removed[pv]
+                        || !independent(u, v, pu, pv, mesh, scratch)) {
                     continue;
                 }
-                int c = cornerOf(t, u);
-                if (wedges.find(tri[3 * t + c]) < 0) {
-                    return false; // a sector of u that does not reach the edge
+                if (!canCollapse(
+                        pu,
+                        pv,
+                        mesh,
+                        kinds.lock,
+                        positions,
+                        normals,
+                        diag,
+                        scratch,
+                        partnerWedges)) {
+                    continue;
                 }
-                int a = tri[3 * t + (c + 1) % 3];
-                int b = tri[3 * t + (c + 2) % 3];
-                int vw = wedges.to[wedges.find(tri[3 * t + c])];
-                for (int p = 0; p < poses; p++) {
-                    if (turnsOver(p, u, v, a, b, minCross) || facesAway(p, vw, a, b)) {
-                        return false;
-                    }
-                }
+                removes += mesh.trianglesOnEdge(pu, pv);
             }
-            return true;
+            if (mesh.liveTriangles - removes < low) {
+                continue;
+            }
+            // The pairs are independent (no shared ring), so collapsing (u, v) leaves the
+            // partner's triangles and thus its wedge map as canCollapse found them.
+            mesh.collapse(u, v, edgeWedges);
+            quadrics.merge(u, v, collapses + 1);
+            // removed: no candidates left
+            pushCandidates(u, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+            if (pu >= 0) {
+                mesh.collapse(pu, pv, partnerWedges);
+                quadrics.merge(pu, pv, collapses + 1);
+                pushCandidates(pu, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+            }
+            double covered = quadrics.vertexArea[v] + (pu >= 0 ? quadrics.vertexArea[pv] : 0);
+            largestError =
+                    Math.max(
+                            largestError,
+                            Math.sqrt(cost / Math.max(covered, 1e-300) / quadrics.poses));
+            collapses++;
+            if (TRACE) {
+                System.err.printf(
+                        "collapse %d -> %d (partner %d -> %d) cost %.3g, %d triangles left%n",
+                        u, v, pu, pv, cost, mesh.liveTriangles);
+            }
+            refresh(v, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+            if (pu >= 0) {
+                refresh(pv, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+            }
         }
+        return new Collapses(collapses, largestError);
+    }
 
-        private boolean isApex(int u, int v, int w) {
-            for (int k = 0; k < vertexTriCount[u]; k++) {
-                int t = vertexTris[u][k];
-                if (cornerOf(t, v) >= 0 && cornerOf(t, w) >= 0) {
-                    return true;
+    /** Re-ranks the kept vertex, its ring and their partners after a collapse into v. */
+    private static void refresh(
+            int v,
+            Connectivity mesh,
+            VertexKinds kinds,
+            PoseQuadrics quadrics,
+            PosePositions positions,
+            int collapses,
+            CollapseQueue queue,
+            Scratch scratch) {
+        mesh.ring(v, scratch.w);
+        int n = scratch.w.size;
+        int[] around = Arrays.copyOf(scratch.w.vertex, n + 1);
+        around[n] = v;
+        Arrays.sort(around);
+        for (int w : around) {
+            pushCandidates(w, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+            if (kinds.partner[w] >= 0) {
+                pushCandidates(
+                        kinds.partner[w],
+                        mesh,
+                        kinds,
+                        quadrics,
+                        positions,
+                        collapses,
+                        queue,
+                        scratch);
+            }
+        }
+    }
+
+    /** The note on how the collapses ended ({@link Result#note()}). */
+    private static String note(
+            Connectivity mesh, Mesh base, int target, int tolerance, int collapses) {
+        String drop =
+                mesh.degenerateTriangles == 0
+                        ? ""
+                        : " (" + mesh.degenerateTriangles + " degenerate input triangles dropped)";
+        boolean[] droppedPart = mesh.droppedPart;
+        if (droppedPart.length > 0 && mesh.droppedPartTriangles > 0) {
+            StringBuilder names = new StringBuilder();
+            for (int pi = 0; pi < droppedPart.length; pi++) {
+                if (droppedPart[pi]) {
+                    names.append(names.length() == 0 ? "" : ", ")
+                            .append(base.parts().get(pi).name());
                 }
             }
+            drop += " (parts left out: " + names + ")";
+        }
+        int live = mesh.liveTriangles;
+        if (Math.abs(live - target) <= tolerance) {
+            return live
+                    + " triangles for a target of "
+                    + target
+                    + " after "
+                    + collapses
+                    + " collapses"
+                    + drop;
+        }
+        return "best effort: stopped at "
+                + live
+                + " triangles for a target of "
+                + target
+                + "; every remaining collapse is blocked by locked vertices,"
+                + " borders, seams, closures or fold checks"
+                + drop;
+    }
+
+    /**
+     * A coupled collapse must not touch the other pair's neighbourhood. A check: reads {@code
+     * mesh}, writes only the scratch's rings u and v.
+     */
+    private static boolean independent(
+            int u, int v, int pu, int pv, Connectivity mesh, Scratch scratch) {
+        if (pu == u || pu == v || pv == u || pv == v) {
             return false;
         }
+        mesh.ring(u, scratch.u);
+        mesh.ring(v, scratch.v);
+        return scratch.u.indexOf(pu) < 0
+                && scratch.u.indexOf(pv) < 0
+                && scratch.v.indexOf(pu) < 0
+                && scratch.v.indexOf(pv) < 0;
+    }
 
-        /**
-         * Whether triangle (v, a, b) faces away from the input surface in pose p: its normal
-         * against the sum of the input's vertex normals at its three corners. The turn check above
-         * compares a collapse with the triangle before it, which is already simplified; a long run
-         * of small turns can add up to a triangle that faces backwards (seen on the default head's
-         * ear at 922 triangles). This compares with the input itself.
-         */
-        private boolean facesAway(int p, int v, int a, int b) {
-            double ax = px(p, a), ay = py(p, a), az = pz(p, a);
-            double bx = px(p, b) - ax, by = py(p, b) - ay, bz = pz(p, b) - az;
-            double vx = px(p, v) - ax, vy = py(p, v) - ay, vz = pz(p, v) - az;
-            double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
-            int iv = (rep[v] * poses + p) * 3, ia = (rep[a] * poses + p) * 3;
-            int ib = (rep[b] * poses + p) * 3;
-            double sx = inputNormal[iv] + inputNormal[ia] + inputNormal[ib];
-            double sy = inputNormal[iv + 1] + inputNormal[ia + 1] + inputNormal[ib + 1];
-            double sz = inputNormal[iv + 2] + inputNormal[ia + 2] + inputNormal[ib + 2];
-            if (nx * sx + ny * sy + nz * sz <= 0) {
-                return true;
-            }
-            iv = (v * poses + p) * 3;
-            ia = (a * poses + p) * 3;
-            ib = (b * poses + p) * 3;
-            sx = storedNormal[iv] + storedNormal[ia] + storedNormal[ib];
-            sy = storedNormal[iv + 1] + storedNormal[ia + 1] + storedNormal[ib + 1];
-            sz = storedNormal[iv + 2] + storedNormal[ia + 2] + storedNormal[ib + 2];
-            double stored = Math.sqrt(sx * sx + sy * sy + sz * sz);
-            return stored > 1e-3 && nx * sx + ny * sy + nz * sz <= 0;
+    /**
+     * Whether u may collapse into v now: direction allowed by the vertex kinds, the link condition
+     * (every common neighbour is the apex of a triangle on the edge), no apex left with too few
+     * edges, a consistent wedge map, and no triangle of u's fan degenerate or turned over in any
+     * pose.
+     *
+     * <p>A check: everything it reads is a parameter, and it writes only {@code scratch} (rings
+     * whose content nobody reads afterwards) and its result {@code wedges}, u's wedge map for
+     * {@link Connectivity#collapse} (valid when it returns true). The mesh, the locks, the
+     * positions and the normals stay as they were; the quadrics and the queue are not within its
+     * reach.
+     */
+    static boolean canCollapse(
+            int u,
+            int v,
+            Connectivity mesh,
+            int[] lock,
+            PosePositions positions,
+            InputNormals normals,
+            double diag,
+            Scratch scratch,
+            WedgeMap wedges) {
+        if (lock[u] != 0) {
+            return false;
         }
-
-        /** Triangle (u, a, b) becoming (v, a, b) in pose p: degenerate or turned too far? */
-        private boolean turnsOver(int p, int u, int v, int a, int b, double minCross) {
-            double ax = px(p, a), ay = py(p, a), az = pz(p, a);
-            double bx = px(p, b) - ax, by = py(p, b) - ay, bz = pz(p, b) - az;
-            double ux = px(p, u) - ax, uy = py(p, u) - ay, uz = pz(p, u) - az;
-            double vx = px(p, v) - ax, vy = py(p, v) - ay, vz = pz(p, v) - az;
-            // normal of (u, a, b) = (a - u) x (b - u) = (b - a) x (u - a)
-            double ox = by * uz - bz * uy, oy = bz * ux - bx * uz, oz = bx * uy - by * ux;
-            double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
-            double ol = Math.sqrt(ox * ox + oy * oy + oz * oz);
-            double nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
-            if (ol <= minCross) {
-                return false; // already degenerate in this pose: nothing to preserve
-            }
-            if (nl <= minCross) {
-                return true;
-            }
-            return ox * nx + oy * ny + oz * nz <= FLIP_COS * ol * nl;
+        VertexRing ringU = scratch.u, ringV = scratch.v, ringW = scratch.w;
+        mesh.ring(u, ringU);
+        int e = ringU.indexOf(v);
+        if (e < 0 || (ringU.features != 0 && ringU.features != 2)) {
+            return false;
         }
-
-        /**
-         * Removes position vertex u into v by the wedge map canCollapse made, and sums quadrics.
-         */
-        private void apply(int u, int v, WedgeMap wedges) {
-            int[] list = vertexTris[u];
-            int n = vertexTriCount[u];
-            for (int k = 0; k < n; k++) {
-                int t = list[k];
-                if (cornerOf(t, v) >= 0) {
-                    triAlive[t] = false;
-                    liveTriangles--;
-                    for (int c = 0; c < 3; c++) {
-                        int r = rep[tri[3 * t + c]];
-                        if (r != u) {
-                            removeTriangle(r, t);
-                        }
-                    }
-                } else {
-                    int c = cornerOf(t, u);
-                    tri[3 * t + c] = wedges.to[wedges.find(tri[3 * t + c])];
-                    addTriangle(v, t);
+        if (ringU.features == 2 && !ringU.feature[e]) {
+            return false;
+        }
+        mesh.ring(v, ringV);
+        for (int k = 0; k < ringU.size; k++) {
+            int w = ringU.vertex[k];
+            if (w == v || ringV.indexOf(w) < 0) {
+                continue;
+            }
+            if (!mesh.isApex(u, v, w)) {
+                return false;
+            }
+            mesh.ring(w, ringW);
+            if (ringW.size <= 2 || (ringW.size <= 3 && ringW.opens == 0)) {
+                return false;
+            }
+        }
+        // Wedge map: each vertex index of u goes to the index of v it shares a triangle with.
+        int[] tri = mesh.tri;
+        wedges.clear();
+        int[] list = mesh.vertexTris[u];
+        int count = mesh.vertexTriCount[u];
+        for (int k = 0; k < count; k++) {
+            int t = list[k];
+            int cv = mesh.cornerOf(t, v);
+            if (cv < 0) {
+                continue;
+            }
+            int from = tri[3 * t + mesh.cornerOf(t, u)];
+            int to = tri[3 * t + cv];
+            int m = wedges.find(from);
+            if (m >= 0) {
+                if (wedges.to[m] != to) {
+                    return false;
+                }
+            } else {
+                wedges.add(from, to);
+            }
+        }
+        double minCross = 2 * DEGENERATE_AREA * diag * diag;
+        for (int k = 0; k < count; k++) {
+            int t = list[k];
+            if (mesh.cornerOf(t, v) >= 0) {
+                continue;
+            }
+            int c = mesh.cornerOf(t, u);
+            if (wedges.find(tri[3 * t + c]) < 0) {
+                return false; // a sector of u that does not reach the edge
+            }
+            int a = tri[3 * t + (c + 1) % 3];
+            int b = tri[3 * t + (c + 2) % 3];
+            int vw = wedges.to[wedges.find(tri[3 * t + c])];
+            for (int p = 0; p < positions.count; p++) {
+                if (turnsOver(positions, p, u, v, a, b, minCross)
+                        || facesAway(positions, normals, mesh.rep, p, vw, a, b)) {
+                    return false;
                 }
             }
-            vertexTriCount[u] = 0;
-            removed[u] = true;
-            for (int p = 0; p < errorPoses; p++) {
-                int qu = (u * errorPoses + p) * 10, qv = (v * errorPoses + p) * 10;
-                for (int k = 0; k < 10; k++) {
-                    quadric[qv + k] += quadric[qu + k];
+        }
+        return true;
+    }
+
+    /**
+     * Whether triangle (v, a, b) faces away from the input surface in pose p: its normal against
+     * the sum of the input's vertex normals at its three corners. The turn check compares a
+     * collapse with the triangle before it, which is already simplified; a long run of small turns
+     * can add up to a triangle that faces backwards (seen on the default head's ear at 922
+     * triangles). This compares with the input itself.
+     */
+    private static boolean facesAway(
+            PosePositions x, InputNormals normals, int[] rep, int p, int v, int a, int b) {
+        int poses = x.count;
+        float[] inputNormal = normals.summed, storedNormal = normals.stored;
+        double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
+        double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
+        double vx = x.x(p, v) - ax, vy = x.y(p, v) - ay, vz = x.z(p, v) - az;
+        double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
+        int iv = (rep[v] * poses + p) * 3, ia = (rep[a] * poses + p) * 3;
+        int ib = (rep[b] * poses + p) * 3;
+        double sx = inputNormal[iv] + inputNormal[ia] + inputNormal[ib];
+        double sy = inputNormal[iv + 1] + inputNormal[ia + 1] + inputNormal[ib + 1];
+        double sz = inputNormal[iv + 2] + inputNormal[ia + 2] + inputNormal[ib + 2];
+        if (nx * sx + ny * sy + nz * sz <= 0) {
+            return true;
+        }
+        iv = (v * poses + p) * 3;
+        ia = (a * poses + p) * 3;
+        ib = (b * poses + p) * 3;
+        sx = storedNormal[iv] + storedNormal[ia] + storedNormal[ib];
+        sy = storedNormal[iv + 1] + storedNormal[ia + 1] + storedNormal[ib + 1];
+        sz = storedNormal[iv + 2] + storedNormal[ia + 2] + storedNormal[ib + 2];
+        double stored = Math.sqrt(sx * sx + sy * sy + sz * sz);
+        return stored > 1e-3 && nx * sx + ny * sy + nz * sz <= 0;
+    }
+
+    /** Triangle (u, a, b) becoming (v, a, b) in pose p: degenerate or turned too far? */
+    private static boolean turnsOver(
+            PosePositions x, int p, int u, int v, int a, int b, double minCross) {
+        double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
+        double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
+        double ux = x.x(p, u) - ax, uy = x.y(p, u) - ay, uz = x.z(p, u) - az;
+        double vx = x.x(p, v) - ax, vy = x.y(p, v) - ay, vz = x.z(p, v) - az;
+        // normal of (u, a, b) = (a - u) x (b - u) = (b - a) x (u - a)
+        double ox = by * uz - bz * uy, oy = bz * ux - bx * uz, oz = bx * uy - by * ux;
+        double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
+        double ol = Math.sqrt(ox * ox + oy * oy + oz * oz);
+        double nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        if (ol <= minCross) {
+            return false; // already degenerate in this pose: nothing to preserve
+        }
+        if (nl <= minCross) {
+            return true;
+        }
+        return ox * nx + oy * ny + oz * nz <= FLIP_COS * ol * nl;
+    }
+
+    /**
+     * New vertex numbering (old order kept) and the parts' surviving triangles. Kept: every vertex
+     * index a live triangle uses, feature points and user-locked vertices.
+     *
+     * @param mesh read only
+     */
+    static Compaction compactMesh(
+            Connectivity mesh, Collection<FeaturePoint> featurePoints, int[] lockedVertices) {
+        int nv = mesh.vertexCount, nt = mesh.triAlive.length;
+        int[] tri = mesh.tri, partStart = mesh.partStart;
+        boolean[] triAlive = mesh.triAlive;
+        boolean[] keep = new boolean[nv];
+        for (int t = 0; t < nt; t++) {
+            if (triAlive[t]) {
+                for (int c = 0; c < 3; c++) {
+                    keep[tri[3 * t + c]] = true;
                 }
             }
-            selfCostValid[v] = false;
-            quadricChanged[v] = collapses + 1;
-            vertexArea[v] += vertexArea[u];
         }
-
-        /** New vertex numbering (old order kept) and the parts' surviving triangles. */
-        void compactMesh() {
-            boolean[] keep = new boolean[nv];
-            for (int t = 0; t < nt; t++) {
+        for (FeaturePoint fp : featurePoints) {
+            keep[fp.vertex()] = true;
+        }
+        for (int v : lockedVertices) {
+            keep[v] = true;
+        }
+        int[] newIndex = new int[nv];
+        int[] oldOfNew = new int[nv];
+        int newCount = 0;
+        for (int i = 0; i < nv; i++) {
+            if (keep[i]) {
+                oldOfNew[newCount] = i;
+                newIndex[i] = newCount++;
+            } else {
+                newIndex[i] = -1;
+            }
+        }
+        oldOfNew = Arrays.copyOf(oldOfNew, newCount);
+        int parts = partStart.length - 1;
+        int[][] newParts = new int[parts][];
+        for (int pi = 0; pi < parts; pi++) {
+            int count = 0;
+            for (int t = partStart[pi]; t < partStart[pi + 1]; t++) {
+                if (triAlive[t]) {
+                    count++;
+                }
+            }
+            int[] idx = new int[count * 3];
+            int k = 0;
+            for (int t = partStart[pi]; t < partStart[pi + 1]; t++) {
                 if (triAlive[t]) {
                     for (int c = 0; c < 3; c++) {
-                        keep[tri[3 * t + c]] = true;
+                        idx[k++] = newIndex[tri[3 * t + c]];
                     }
                 }
             }
-            for (FeaturePoint fp : input.featurePoints().values()) {
-                keep[fp.vertex()] = true;
-            }
-            for (int v : options.lockedVertices) {
-                keep[v] = true;
-            }
-            newIndex = new int[nv];
-            oldOfNew = new int[nv];
-            newCount = 0;
-            for (int i = 0; i < nv; i++) {
-                if (keep[i]) {
-                    oldOfNew[newCount] = i;
-                    newIndex[i] = newCount++;
-                } else {
-                    newIndex[i] = -1;
-                }
-            }
-            oldOfNew = Arrays.copyOf(oldOfNew, newCount);
-            int parts = base.parts().size();
-            newParts = new int[parts][];
-            for (int pi = 0; pi < parts; pi++) {
-                int count = 0;
-                for (int t = partStart[pi]; t < partStart[pi + 1]; t++) {
-                    if (triAlive[t]) {
-                        count++;
-                    }
-                }
-                int[] idx = new int[count * 3];
-                int k = 0;
-                for (int t = partStart[pi]; t < partStart[pi + 1]; t++) {
-                    if (triAlive[t]) {
-                        for (int c = 0; c < 3; c++) {
-                            idx[k++] = newIndex[tri[3 * t + c]];
-                        }
-                    }
-                }
-                newParts[pi] = idx;
-            }
+            newParts[pi] = idx;
         }
+        return new Compaction(newIndex, oldOfNew, newParts);
+    }
 
-        /**
-         * The reduced neutral and targets: kept vertices keep their positions, texture coordinates
-         * and position deltas exactly; normals are recomputed per pose from the reduced triangles
-         * (area-weighted, smooth across UV seams within a part where the input normals agreed) and
-         * stored as deltas from the recomputed neutral normals.
-         */
-        Result rebuildTargets() {
-            float[] oldPos = base.positionsView();
-            float[] oldUv = texCoords != null ? texCoords : base.texCoordsView();
-            float[] positions = new float[newCount * 3];
-            float[] uvs = new float[newCount * 2];
+    /**
+     * The reduced neutral and targets: kept vertices keep their positions, texture coordinates and
+     * position deltas exactly; normals are recomputed per pose from the reduced triangles
+     * (area-weighted, smooth across UV seams within a part where the input normals agreed) and
+     * stored as deltas from the recomputed neutral normals.
+     *
+     * @param input the input, read only
+     * @param texCoords the welded texture coordinates, or null for the input's
+     * @param wedgeNext each vertex index's next wedge ({@link Connectivity#wedgeNext})
+     * @param droppedPart the parts left out
+     */
+    static MorphMesh rebuildTargets(
+            MorphMesh input,
+            PosePositions positions,
+            Compaction kept,
+            float[] texCoords,
+            int[] wedgeNext,
+            boolean[] droppedPart) {
+        Mesh base = input.base();
+        int[] oldOfNew = kept.oldOfNew, newIndex = kept.newIndex;
+        int newCount = oldOfNew.length;
+        float[] oldPos = base.positionsView();
+        float[] oldUv = texCoords != null ? texCoords : base.texCoordsView();
+        float[] positionsOut = new float[newCount * 3];
+        float[] uvs = new float[newCount * 2];
+        for (int k = 0; k < newCount; k++) {
+            int o = oldOfNew[k];
+            System.arraycopy(oldPos, o * 3, positionsOut, k * 3, 3);
+            System.arraycopy(oldUv, o * 2, uvs, k * 2, 2);
+        }
+        int[] smooth = smoothingGroups(base, kept, wedgeNext);
+        float[] neutralNormals = poseNormals(positions, 0, kept, smooth, base.normalsView());
+        List<MeshPart> parts = new ArrayList<>();
+        for (int pi = 0; pi < kept.newParts.length; pi++) {
+            MeshPart old = base.parts().get(pi);
+            if (droppedPart[pi]) {
+                continue;
+            }
+            parts.add(new MeshPart(old.name(), old.material(), kept.newParts[pi]));
+        }
+        Mesh reduced =
+                new Mesh(
+                        positionsOut,
+                        neutralNormals,
+                        uvs,
+                        parts,
+                        new ArrayList<>(base.materials().values()),
+                        new ArrayList<>(base.textures().values()));
+        List<MorphTarget> targets = new ArrayList<>();
+        float[] delta = new float[newCount * 3];
+        boolean[] listed = new boolean[newCount];
+        for (int ti = 0; ti < input.targets().size(); ti++) {
+            MorphTarget old = input.targets().get(ti);
+            Arrays.fill(delta, 0);
+            Arrays.fill(listed, false);
+            int[] tv = old.verticesView();
+            float[] d = old.positionDeltasView();
+            for (int i = 0; i < tv.length; i++) {
+                int k = newIndex[tv[i]];
+                if (k >= 0) {
+                    listed[k] = true;
+                    System.arraycopy(d, i * 3, delta, k * 3, 3);
+                }
+            }
+            float[] normals = poseNormals(positions, ti + 1, kept, smooth, base.normalsView());
+            int count = 0;
             for (int k = 0; k < newCount; k++) {
-                int o = oldOfNew[k];
-                System.arraycopy(oldPos, o * 3, positions, k * 3, 3);
-                System.arraycopy(oldUv, o * 2, uvs, k * 2, 2);
-            }
-            int[] smooth = smoothingGroups();
-            float[] neutralNormals = poseNormals(0, smooth);
-            List<MeshPart> parts = new ArrayList<>();
-            for (int pi = 0; pi < newParts.length; pi++) {
-                MeshPart old = base.parts().get(pi);
-                if (droppedPart[pi]) {
-                    continue;
-                }
-                parts.add(new MeshPart(old.name(), old.material(), newParts[pi]));
-            }
-            Mesh reduced =
-                    new Mesh(
-                            positions,
-                            neutralNormals,
-                            uvs,
-                            parts,
-                            new ArrayList<>(base.materials().values()),
-                            new ArrayList<>(base.textures().values()));
-            List<MorphTarget> targets = new ArrayList<>();
-            float[] delta = new float[newCount * 3];
-            boolean[] listed = new boolean[newCount];
-            for (int ti = 0; ti < input.targets().size(); ti++) {
-                MorphTarget old = input.targets().get(ti);
-                Arrays.fill(delta, 0);
-                Arrays.fill(listed, false);
-                int[] tv = old.verticesView();
-                float[] d = old.positionDeltasView();
-                for (int i = 0; i < tv.length; i++) {
-                    int k = newIndex[tv[i]];
-                    if (k >= 0) {
-                        listed[k] = true;
-                        System.arraycopy(d, i * 3, delta, k * 3, 3);
-                    }
-                }
-                float[] normals = poseNormals(ti + 1, smooth);
-                int count = 0;
-                for (int k = 0; k < newCount; k++) {
-                    if (listed[k] || normalMoved(normals, neutralNormals, k)) {
-                        count++;
-                    }
-                }
-                int[] verts = new int[count];
-                float[] pd = new float[count * 3];
-                float[] nd = new float[count * 3];
-                int m = 0;
-                for (int k = 0; k < newCount; k++) {
-                    if (listed[k] || normalMoved(normals, neutralNormals, k)) {
-                        verts[m] = k;
-                        for (int c = 0; c < 3; c++) {
-                            pd[m * 3 + c] = delta[k * 3 + c];
-                            nd[m * 3 + c] = normals[k * 3 + c] - neutralNormals[k * 3 + c];
-                        }
-                        m++;
-                    }
-                }
-                targets.add(new MorphTarget(old.name(), verts, pd, nd));
-            }
-            List<FeaturePoint> points = new ArrayList<>();
-            for (FeaturePoint fp : input.featurePoints().values()) {
-                points.add(new FeaturePoint(fp.id(), newIndex[fp.vertex()]));
-            }
-            int locked = 0;
-            for (int u = 0; u < nv; u++) {
-                if (rep[u] == u && lock[u] != 0 && vertexTriCount[u] > 0) {
-                    locked++;
+                if (listed[k] || normalMoved(normals, neutralNormals, k)) {
+                    count++;
                 }
             }
-            int triangles = reduced.triangleCount();
-            return new Result(
-                    new MorphMesh(reduced, targets, points),
-                    newIndex.clone(),
-                    options.targetTriangles,
-                    Math.abs(triangles - options.targetTriangles) <= tolerance,
-                    locked,
-                    nonManifoldEdges,
-                    largestError,
-                    note);
-        }
-
-        private static boolean normalMoved(float[] n, float[] n0, int k) {
-            for (int c = 0; c < 3; c++) {
-                if (Math.abs(n[k * 3 + c] - n0[k * 3 + c]) > 1e-6f) {
-                    return true;
-                }
-            }
-            return false;
-        }
-
-        /**
-         * A smoothing group per new vertex: wedges of one position vertex share a group when they
-         * are in the same part and their input normals agree (a UV seam, not a hard edge).
-         */
-        private int[] smoothingGroups() {
-            int[] firstPart = new int[nv];
-            Arrays.fill(firstPart, -1);
-            for (int pi = 0; pi < newParts.length; pi++) {
-                for (int idx : newParts[pi]) {
-                    int o = oldOfNew[idx];
-                    if (firstPart[o] < 0) {
-                        firstPart[o] = pi;
-                    }
-                }
-            }
-            float[] on = base.normalsView();
-            int[] group = new int[newCount];
+            int[] verts = new int[count];
+            float[] pd = new float[count * 3];
+            float[] nd = new float[count * 3];
+            int m = 0;
             for (int k = 0; k < newCount; k++) {
-                int o = oldOfNew[k];
-                group[k] = k;
-                // the smallest earlier kept wedge of the same position vertex that matches
-                int best = -1;
-                for (int j = wedgeNext[o]; j != o; j = wedgeNext[j]) {
-                    if (j < o
-                            && (best < 0 || j < best)
-                            && newIndex[j] >= 0
-                            && firstPart[j] == firstPart[o]
-                            && on[3 * j] * on[3 * o]
-                                            + on[3 * j + 1] * on[3 * o + 1]
-                                            + on[3 * j + 2] * on[3 * o + 2]
-                                    >= 0.999f) {
-                        best = j;
+                if (listed[k] || normalMoved(normals, neutralNormals, k)) {
+                    verts[m] = k;
+                    for (int c = 0; c < 3; c++) {
+                        pd[m * 3 + c] = delta[k * 3 + c];
+                        nd[m * 3 + c] = normals[k * 3 + c] - neutralNormals[k * 3 + c];
                     }
-                }
-                if (best >= 0) {
-                    group[k] = group[newIndex[best]];
+                    m++;
                 }
             }
-            return group;
+            targets.add(new MorphTarget(old.name(), verts, pd, nd));
         }
+        List<FeaturePoint> points = new ArrayList<>();
+        for (FeaturePoint fp : input.featurePoints().values()) {
+            points.add(new FeaturePoint(fp.id(), newIndex[fp.vertex()]));
+        }
+        return new MorphMesh(reduced, targets, points);
+    }
 
-        /** Area-weighted smooth normals of the reduced mesh in pose p, per new vertex. */
-        private float[] poseNormals(int p, int[] group) {
-            double[] acc = new double[newCount * 3];
-            double[] n = new double[3];
-            for (int[] idx : newParts) {
-                for (int t = 0; t < idx.length; t += 3) {
-                    int a = oldOfNew[idx[t]], b = oldOfNew[idx[t + 1]], c = oldOfNew[idx[t + 2]];
-                    double len = normal(p, a, b, c, n);
-                    for (int k = 0; k < 3; k++) {
-                        int g = group[idx[t + k]];
-                        acc[g * 3] += n[0] * len;
-                        acc[g * 3 + 1] += n[1] * len;
-                        acc[g * 3 + 2] += n[2] * len;
-                    }
-                }
+    /** Position vertices still in the mesh that could never be removed. */
+    private static int lockedCount(Connectivity mesh, VertexKinds kinds) {
+        int locked = 0;
+        for (int u = 0; u < mesh.vertexCount; u++) {
+            if (kinds.lock[u] != 0 && mesh.isLivePosition(u)) {
+                locked++;
             }
-            float[] out = new float[newCount * 3];
-            float[] fallback = base.normalsView();
-            for (int k = 0; k < newCount; k++) {
-                int g = group[k];
-                double x = acc[g * 3], y = acc[g * 3 + 1], z = acc[g * 3 + 2];
-                double l = Math.sqrt(x * x + y * y + z * z);
-                if (l > 0) {
-                    out[k * 3] = (float) (x / l);
-                    out[k * 3 + 1] = (float) (y / l);
-                    out[k * 3 + 2] = (float) (z / l);
-                } else {
-                    System.arraycopy(fallback, oldOfNew[k] * 3, out, k * 3, 3); // unused vertex
-                }
-            }
-            return out;
         }
+        return locked;
+    }
+
+    private static boolean normalMoved(float[] n, float[] n0, int k) {
+        for (int c = 0; c < 3; c++) {
+            if (Math.abs(n[k * 3 + c] - n0[k * 3 + c]) > 1e-6f) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * A smoothing group per new vertex: wedges of one position vertex share a group when they are
+     * in the same part and their input normals agree (a UV seam, not a hard edge).
+     */
+    private static int[] smoothingGroups(Mesh base, Compaction kept, int[] wedgeNext) {
+        int[] oldOfNew = kept.oldOfNew, newIndex = kept.newIndex;
+        int newCount = oldOfNew.length;
+        int[] firstPart = new int[newIndex.length];
+        Arrays.fill(firstPart, -1);
+        for (int pi = 0; pi < kept.newParts.length; pi++) {
+            for (int idx : kept.newParts[pi]) {
+                int o = oldOfNew[idx];
+                if (firstPart[o] < 0) {
+                    firstPart[o] = pi;
+                }
+            }
+        }
+        float[] on = base.normalsView();
+        int[] group = new int[newCount];
+        for (int k = 0; k < newCount; k++) {
+            int o = oldOfNew[k];
+            group[k] = k;
+            // the smallest earlier kept wedge of the same position vertex that matches
+            int best = -1;
+            for (int j = wedgeNext[o]; j != o; j = wedgeNext[j]) {
+                if (j < o
+                        && (best < 0 || j < best)
+                        && newIndex[j] >= 0
+                        && firstPart[j] == firstPart[o]
+                        && on[3 * j] * on[3 * o]
+                                        + on[3 * j + 1] * on[3 * o + 1]
+                                        + on[3 * j + 2] * on[3 * o + 2]
+                                >= 0.999f) {
+                    best = j;
+                }
+            }
+            if (best >= 0) {
+                group[k] = group[newIndex[best]];
+            }
+        }
+        return group;
+    }
+
+    /**
+     * Area-weighted smooth normals of the reduced mesh in pose p, per new vertex; {@code fallback}
+     * (the input's) for a vertex without triangles.
+     */
+    private static float[] poseNormals(
+            PosePositions positions, int p, Compaction kept, int[] group, float[] fallback) {
+        int[] oldOfNew = kept.oldOfNew;
+        int newCount = oldOfNew.length;
+        double[] acc = new double[newCount * 3];
+        double[] n = new double[3];
+        for (int[] idx : kept.newParts) {
+            for (int t = 0; t < idx.length; t += 3) {
+                int a = oldOfNew[idx[t]], b = oldOfNew[idx[t + 1]], c = oldOfNew[idx[t + 2]];
+                double len = positions.normal(p, a, b, c, n);
+                for (int k = 0; k < 3; k++) {
+                    int g = group[idx[t + k]];
+                    acc[g * 3] += n[0] * len;
+                    acc[g * 3 + 1] += n[1] * len;
+                    acc[g * 3 + 2] += n[2] * len;
+                }
+            }
+        }
+        float[] out = new float[newCount * 3];
+        for (int k = 0; k < newCount; k++) {
+            int g = group[k];
+            double x = acc[g * 3], y = acc[g * 3 + 1], z = acc[g * 3 + 2];
+            double l = Math.sqrt(x * x + y * y + z * z);
+            if (l > 0) {
+                out[k * 3] = (float) (x / l);
+                out[k * 3 + 1] = (float) (y / l);
+                out[k * 3 + 2] = (float) (z / l);
+            } else {
+                System.arraycopy(fallback, oldOfNew[k] * 3, out, k * 3, 3); // unused vertex
+            }
+        }
+        return out;
     }
 }
