@@ -7,7 +7,7 @@ import java.util.Arrays;
  * binary min-heap of the vertices keyed on (cost, u) of their cheapest remaining one. Its top is
  * the minimum over every candidate in (cost, u, v) order, the order a heap of all candidates would
  * pop them in, without the stale entries that heap would keep: re-ranking a vertex replaces its
- * list ({@link #set}).
+ * list ({@link #set}). Not thread-safe: one per simplification.
  */
 final class CollapseQueue {
     private final int[][] to;

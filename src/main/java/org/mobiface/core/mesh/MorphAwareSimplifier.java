@@ -652,15 +652,10 @@ public final class MorphAwareSimplifier {
         double[] candidateCost = new double[16];
     }
 
-    /** How {@link #collapseEdges} ended. */
+    /** How {@link #collapseEdges} ended: the collapses it made and the largest error among them. */
     static final class Collapses {
-        final int count;
-        final double largestError;
-
-        Collapses(int count, double largestError) {
-            this.count = count;
-            this.largestError = largestError;
-        }
+        int count;
+        double largestError;
     }
 
     /** The vertices and triangles that survive, renumbered ({@link #compactMesh}). */
@@ -1491,43 +1486,41 @@ public final class MorphAwareSimplifier {
                         "collapse %d -> %d (partner %d -> %d) cost %.3g, %d triangles left%n",
                         u, v, pu, pv, cost, mesh.liveTriangles);
             }
-            refresh(v, mesh, kinds, quadrics, positions, collapses, queue, scratch);
-            if (pu >= 0) {
-                refresh(pv, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+            // Re-rank the kept vertices, their rings and the partners of all of them.
+            for (int kept : pu >= 0 ? new int[] {v, pv} : new int[] {v}) {
+                for (int w : aroundKept(kept, mesh, scratch.w)) {
+                    pushCandidates(w, mesh, kinds, quadrics, positions, collapses, queue, scratch);
+                    if (partner[w] >= 0) {
+                        pushCandidates(
+                                partner[w],
+                                mesh,
+                                kinds,
+                                quadrics,
+                                positions,
+                                collapses,
+                                queue,
+                                scratch);
+                    }
+                }
             }
         }
-        return new Collapses(collapses, largestError);
+        Collapses done = new Collapses();
+        done.count = collapses;
+        done.largestError = largestError;
+        return done;
     }
 
-    /** Re-ranks the kept vertex, its ring and their partners after a collapse into v. */
-    private static void refresh(
-            int v,
-            Connectivity mesh,
-            VertexKinds kinds,
-            PoseQuadrics quadrics,
-            PosePositions positions,
-            int collapses,
-            CollapseQueue queue,
-            Scratch scratch) {
-        mesh.ring(v, scratch.w);
-        int n = scratch.w.size;
-        int[] around = Arrays.copyOf(scratch.w.vertex, n + 1);
+    /**
+     * The vertices to re-rank after a collapse into v: v and its ring, ascending. (Their partners
+     * follow each of them.)
+     */
+    private static int[] aroundKept(int v, Connectivity mesh, VertexRing ring) {
+        mesh.ring(v, ring);
+        int n = ring.size;
+        int[] around = Arrays.copyOf(ring.vertex, n + 1);
         around[n] = v;
         Arrays.sort(around);
-        for (int w : around) {
-            pushCandidates(w, mesh, kinds, quadrics, positions, collapses, queue, scratch);
-            if (kinds.partner[w] >= 0) {
-                pushCandidates(
-                        kinds.partner[w],
-                        mesh,
-                        kinds,
-                        quadrics,
-                        positions,
-                        collapses,
-                        queue,
-                        scratch);
-            }
-        }
+        return around;
     }
 
     /** The note on how the collapses ended ({@link Result#note()}). */

@@ -2,7 +2,10 @@ package org.mobiface.core.mesh;
 
 import java.util.Arrays;
 
-/** The one-ring of a position vertex: its neighbours and what kind of edge leads to each. */
+/**
+ * The one-ring of a position vertex: its neighbours and what kind of edge leads to each. Filled by
+ * {@link Connectivity#ring}; scratch, overwritten by every fill. Not thread-safe.
+ */
 final class VertexRing {
     int size;
     int[] vertex = new int[16];
