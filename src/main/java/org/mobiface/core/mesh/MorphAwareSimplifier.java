@@ -1205,8 +1205,9 @@ public final class MorphAwareSimplifier {
      * area-weighted plane quadrics of the triangles, constraint planes on feature edges, and the
      * tie-breaking point quadric in the neutral ({@link PoseQuadrics} has the algebra).
      *
-     * <p>Every listed triangle counts, alive or not: a degenerate one adds nothing (zero normal),
-     * and the planes of a dropped part keep its border vertices where they are.
+     * <p>Every listed triangle counts, alive or not (this loop never filtered them): a degenerate
+     * one weighs its area in each pose (tiny or zero in the neutral), and a dropped part's planes
+     * still weigh on the vertices it shares with the kept parts.
      *
      * @param mesh read only
      * @param partWeight each part's error weight
