@@ -36,7 +36,8 @@ public final class ImageTextures implements TextureCodec {
     @Override
     public TextureImage decode(String name, byte[] data) {
         boolean lossyWebp = checkWebpContainer(name, data);
-        try (ImageInputStream in = new BoundedImageInput(data)) {
+        byte[] image = withinRiff(data);
+        try (ImageInputStream in = new BoundedImageInput(image)) {
             Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
             if (!readers.hasNext()) {
                 throw InvalidInputException.of(
@@ -85,6 +86,20 @@ public final class ImageTextures implements TextureCodec {
     }
 
     /**
+     * A WebP file as its RIFF header bounds it: bytes past the declared size are not part of the
+     * file, but the WebP reader would read a chunk there, unchecked (a 12-byte RIFF followed by a
+     * VP8 chunk of 12288x5122 pixels, found by a one-hour run of {@code ImageTextureFuzzTest}, ran
+     * a 256 MB heap out, as its lossy image was never counted as lossy). Other formats unchanged.
+     */
+    static byte[] withinRiff(byte[] data) {
+        if (data.length < 12 || !ascii(data, 0, "RIFF") || !ascii(data, 8, "WEBP")) {
+            return data;
+        }
+        long riff = le32(data, 4) + 8; // checkWebpContainer made sure it is within the file
+        return riff < data.length ? java.util.Arrays.copyOf(data, (int) riff) : data;
+    }
+
+    /**
      * A WebP file's RIFF container must hold what it declares: the RIFF size and every chunk's size
      * within the file. The WebP reader trusts them and allocates by them (a 37-byte file declaring
      * a 2 GB VP8 chunk, found by {@code ImageTextureFuzzTest}, ran the heap out), so they are
@@ -97,6 +112,7 @@ public final class ImageTextures implements TextureCodec {
             return false;
         }
         boolean lossy = false;
+        boolean image = false;
         long riff = le32(data, 4) + 8;
         if (riff > data.length) {
             throw InvalidInputException.of(
@@ -127,7 +143,15 @@ public final class ImageTextures implements TextureCodec {
                                 + " remain");
             }
             lossy |= ascii(data, at, "VP8 ");
+            image |= ascii(data, at, "VP8 ") || ascii(data, at, "VP8L") || ascii(data, at, "VP8X");
             at += 8 + (int) size + (int) (size & 1); // payloads are padded to an even length
+        }
+        if (!image) {
+            throw InvalidInputException.of(
+                    name,
+                    "corrupt WebP: no image chunk (VP8, VP8L or VP8X) within the "
+                            + riff
+                            + " bytes its RIFF header declares");
         }
         return lossy;
     }

@@ -1,6 +1,7 @@
 package org.mobiface.export;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -86,5 +87,26 @@ class ImageTexturesTest {
         assertTrue(
                 e.getMessage().contains("chunk 'VP8 ' at byte 12 declares 2029623542 bytes"),
                 e.getMessage());
+    }
+
+    /**
+     * Bytes past the RIFF size are not part of the file: the reader must not decode a chunk there
+     * (found by a one-hour fuzzing run: a 12-byte RIFF, then a lossy VP8 chunk of 12288x5122 pixels
+     * that was never counted as lossy, ran a 256 MB heap out).
+     */
+    @Test
+    void aChunkPastTheRiffSizeIsNotDecoded() {
+        byte[] file = riff(4, "VP8 ", 4, 4);
+        InvalidInputException e =
+                assertThrows(
+                        InvalidInputException.class,
+                        () -> ImageTextures.INSTANCE.decode("t.webp", file));
+        assertTrue(
+                e.getMessage()
+                        .contains(
+                                "no image chunk (VP8, VP8L or VP8X) within the 12 bytes its RIFF"
+                                        + " header declares"),
+                e.getMessage());
+        assertEquals(12, ImageTextures.withinRiff(file).length);
     }
 }
