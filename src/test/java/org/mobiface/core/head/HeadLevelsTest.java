@@ -212,9 +212,10 @@ class HeadLevelsTest {
     }
 
     /**
-     * The morph-aware error is lower than the target-blind one at the same count, at 304 triangles
-     * and above; every level's figures are printed. (At 193 and 137 the target-blind run has the
-     * lower worst-pose Hausdorff on this head: docs/simplification.md says why.)
+     * The morph-aware error is lower than the target-blind one at the same count, at every level;
+     * every level's figures are printed. (Until the lips-together and upper-face targets of issue 9
+     * and the jaw-open lip locks, the target-blind run had the lower worst-pose Hausdorff at 193
+     * and 137: docs/simplification.md.)
      */
     @Test
     void morphAwareBeatsTargetBlind() {
@@ -232,9 +233,7 @@ class HeadLevelsTest {
                     a,
                     b,
                     b / a);
-            if (n >= 304) {
-                assertTrue(a < b, n + ": morph-aware " + a + " % vs target-blind " + b + " %");
-            }
+            assertTrue(a < b, n + ": morph-aware " + a + " % vs target-blind " + b + " %");
         }
     }
 
