@@ -35,8 +35,10 @@ public final class ImageTextures implements TextureCodec {
 
     @Override
     public TextureImage decode(String name, byte[] data) {
-        boolean lossyWebp = checkWebpContainer(name, data);
-        byte[] image = withinRiff(data);
+        WebpContainer webp = checkWebpContainer(name, data);
+        // Bytes past the RIFF size are not part of the file (see WebpContainer#length).
+        byte[] image =
+                webp.length() < data.length ? java.util.Arrays.copyOf(data, webp.length()) : data;
         try (ImageInputStream in = new BoundedImageInput(image)) {
             Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
             if (!readers.hasNext()) {
@@ -63,7 +65,7 @@ public final class ImageTextures implements TextureCodec {
                                     + " pixels exceeds the limit of "
                                     + ModelLimits.MAX_TEXTURE_PIXELS);
                 }
-                checkHeap(name, w, h, lossyWebp);
+                checkHeap(name, w, h, webp.lossy());
                 BufferedImage img = reader.read(0);
                 int[] argb = img.getRGB(0, 0, w, h, null, 0, w);
                 return new TextureImage(name, w, h, argb);
@@ -86,30 +88,26 @@ public final class ImageTextures implements TextureCodec {
     }
 
     /**
-     * A WebP file as its RIFF header bounds it: bytes past the declared size are not part of the
-     * file, but the WebP reader would read a chunk there, unchecked (a 12-byte RIFF followed by a
-     * VP8 chunk of 12288x5122 pixels, found by a one-hour run of {@code ImageTextureFuzzTest}, ran
-     * a 256 MB heap out, as its lossy image was never counted as lossy). Other formats unchanged.
+     * What {@link #checkWebpContainer} found.
+     *
+     * @param length the bytes that are the file: for a WebP file, what its RIFF header declares.
+     *     The WebP reader would read a chunk past it, unchecked (a 12-byte RIFF followed by a VP8
+     *     chunk of 12288x5122 pixels, found by a one-hour run of {@code ImageTextureFuzzTest}, ran
+     *     a 256 MB heap out, as its lossy image was never counted as lossy), so only these bytes
+     *     are decoded. Other formats: the whole file.
+     * @param lossy whether the file is a WebP holding a lossy (VP8) image
      */
-    static byte[] withinRiff(byte[] data) {
-        if (data.length < 12 || !ascii(data, 0, "RIFF") || !ascii(data, 8, "WEBP")) {
-            return data;
-        }
-        long riff = le32(data, 4) + 8; // checkWebpContainer made sure it is within the file
-        return riff < data.length ? java.util.Arrays.copyOf(data, (int) riff) : data;
-    }
+    record WebpContainer(int length, boolean lossy) {}
 
     /**
      * A WebP file's RIFF container must hold what it declares: the RIFF size and every chunk's size
      * within the file. The WebP reader trusts them and allocates by them (a 37-byte file declaring
      * a 2 GB VP8 chunk, found by {@code ImageTextureFuzzTest}, ran the heap out), so they are
-     * checked here first. Other formats pass through.
-     *
-     * @return true if the file holds a lossy (VP8) image
+     * checked here first, once. Other formats pass through.
      */
-    static boolean checkWebpContainer(String name, byte[] data) {
+    static WebpContainer checkWebpContainer(String name, byte[] data) {
         if (data.length < 12 || !ascii(data, 0, "RIFF") || !ascii(data, 8, "WEBP")) {
-            return false;
+            return new WebpContainer(data.length, false);
         }
         boolean lossy = false;
         boolean image = false;
@@ -153,7 +151,7 @@ public final class ImageTextures implements TextureCodec {
                             + riff
                             + " bytes its RIFF header declares");
         }
-        return lossy;
+        return new WebpContainer((int) riff, lossy);
     }
 
     /**

@@ -107,6 +107,11 @@ class ImageTexturesTest {
                                 "no image chunk (VP8, VP8L or VP8X) within the 12 bytes its RIFF"
                                         + " header declares"),
                 e.getMessage());
-        assertEquals(12, ImageTextures.withinRiff(file).length);
+        // A well-formed container followed by bytes it does not declare: only its own are read.
+        ImageTextures.WebpContainer c =
+                ImageTextures.checkWebpContainer("t.webp", riff(16, "VP8 ", 4, 8));
+        assertEquals(24, c.length());
+        assertTrue(c.lossy());
+        assertEquals(28, riff(16, "VP8 ", 4, 8).length);
     }
 }
