@@ -136,9 +136,10 @@ class LauncherScriptTest {
     }
 
     /**
-     * The class-data archive: the first run after a build dumps one (to a temporary name, renamed
-     * only when the run succeeded), later runs map it, a newer jar makes a new one, help runs and
-     * MOBIFACE_CDS=0 neither dump nor map, and the JVM's messages are sent to stderr.
+     * The class-data archive: the first run of a command after a build dumps one for that command
+     * (to a temporary name, renamed only when the run succeeded), later runs of it map it, another
+     * command has its own, a newer jar makes a new one, help runs and MOBIFACE_CDS=0 neither dump
+     * nor map, and the JVM's messages are sent to stderr.
      */
     @Test
     void theFirstRunAfterABuildMakesTheClassDataArchiveAndLaterRunsUseIt() throws Exception {
@@ -151,7 +152,7 @@ class LauncherScriptTest {
                 "for a in \"$@\"; do case \"$a\" in -XX:ArchiveClassesAtExit=*)"
                         + " echo jsa > \"${a#*=}\" ;; esac; done\n"
                         + "[ -n \"${STUB_FAIL:-}\" ] && exit 3\n");
-        Path archive = project.resolve("target/mobiface.jsa");
+        Path archive = project.resolve("target/mobiface-timeline.jsa");
 
         Run failed = launch(Map.of("STUB_FAIL", "1"), "timeline", "--text", "Hi.");
         assertEquals(3, failed.exitCode(), "the command's exit code passes through");
@@ -185,6 +186,22 @@ class LauncherScriptTest {
         assertTrue(
                 rebuilt.calls().get(0).contains("-XX:ArchiveClassesAtExit="),
                 "a newer jar makes a new archive: " + rebuilt.calls());
+
+        // Another command makes and maps its own archive, never timeline's.
+        Path model = project.resolve("target/mobiface-model.jsa");
+        Run other = launch(Map.of(), "model", "info");
+        assertTrue(
+                other.calls().get(0).contains(" -XX:ArchiveClassesAtExit=" + model + "."),
+                other.calls().toString());
+        assertTrue(Files.exists(model), "the other command's archive is kept");
+        Files.setLastModifiedTime(model, FileTime.from(Instant.now().plusSeconds(240)));
+        Files.setLastModifiedTime(archive, FileTime.from(Instant.now().plusSeconds(240)));
+        assertTrue(
+                launch(Map.of(), "timeline", "--text", "Hi.")
+                        .calls()
+                        .get(0)
+                        .contains(" -XX:SharedArchiveFile=" + archive + " "),
+                "timeline maps its own archive");
 
         Run off = launch(Map.of("MOBIFACE_CDS", "0"), "timeline", "--text", "Hi.");
         assertFalse(off.calls().get(0).contains("-XX:"), off.calls().toString());
