@@ -95,14 +95,7 @@ public final class SimplifierComparison {
                     } else {
                         level = off.level(off.simplify(tool, n));
                     }
-                    List<PoseDistances.Pose> poses =
-                            PoseDistances.measure(master, level, samples, 1);
-                    PoseDistances.Pose worst = poses.get(0);
-                    for (PoseDistances.Pose p : poses) {
-                        if (p.hausdorffPercent() > worst.hausdorffPercent()) {
-                            worst = p;
-                        }
-                    }
+                    PoseDistances.Pose worst = worstPose(master, level, samples);
                     err.put(tool, new double[] {worst.hausdorffPercent()});
                     worstPose.put(tool, worst.name());
                     tris.put(tool, level.base().triangleCount());
@@ -133,6 +126,22 @@ public final class SimplifierComparison {
             }
         }
         System.out.print(table);
+    }
+
+    /**
+     * The pose in which {@code level} is farthest from {@code master} ({@link
+     * PoseDistances#measure}, seed 1, the first of equally far ones): every row of issue 15's
+     * tables is measured by this, so they compare.
+     */
+    static PoseDistances.Pose worstPose(MorphMesh master, MorphMesh level, int samples) {
+        List<PoseDistances.Pose> poses = PoseDistances.measure(master, level, samples, 1);
+        PoseDistances.Pose worst = poses.get(0);
+        for (PoseDistances.Pose p : poses) {
+            if (p.hausdorffPercent() > worst.hausdorffPercent()) {
+                worst = p;
+            }
+        }
+        return worst;
     }
 
     private static int[] ints(String[] given, int[] otherwise) {
