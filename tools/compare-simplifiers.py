@@ -11,6 +11,7 @@ Steps (from the repository root; BENCHMARKS.md gives the whole run):
   2. Write the master's neutral (positions and triangles, every part in one mesh, coincident
      vertices welded) as DIR/master.obj:
        java -cp ... org.mobiface.bench.ExternalSimplifierErrors --export DIR
+     (--unwelded keeps our split seam vertices instead: the input the issue's figures came from)
   3. Run:  /tmp/simpvenv/bin/python tools/compare-simplifiers.py DIR
   4. Measure (every pose carried by the nearest master vertex, worst-pose Hausdorff):
        java -cp ... org.mobiface.bench.ExternalSimplifierErrors --external DIR

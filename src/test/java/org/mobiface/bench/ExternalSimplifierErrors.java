@@ -35,7 +35,7 @@ import org.mobiface.core.mesh.PoseDistances;
  * nearest one, as the issue did. Then {@link PoseDistances#measure} with the same samples and seed
  * as the other rows, worst pose.
  *
- * <p>Usage (test scope): {@code ExternalSimplifierErrors --export DIR} or {@code
+ * <p>Usage (test scope): {@code ExternalSimplifierErrors --export DIR [--unwelded]} or {@code
  * ExternalSimplifierErrors --external DIR [--samples N] [--level 922,552,..]}; a bad argument or
  * file is one line on stderr and exit code 2.
  */
@@ -62,8 +62,13 @@ public final class ExternalSimplifierErrors {
         Path external = null;
         int samples = 20000;
         int[] levels = HeadLevels.PAPER_LEVELS;
+        boolean weld = true;
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
+            if (a.equals("--unwelded")) {
+                weld = false;
+                continue;
+            }
             if (i + 1 >= args.length) {
                 throw InvalidInputException.of(a, "needs a value (see the class's usage)");
             }
@@ -89,7 +94,7 @@ public final class ExternalSimplifierErrors {
         MorphMesh master = DefaultHead.generate();
         if (export != null) {
             Files.createDirectories(export);
-            writeAtomically(export.resolve(MASTER), neutralObj(master));
+            writeAtomically(export.resolve(MASTER), neutralObj(master, weld));
             System.out.println(
                     export.resolve(MASTER)
                             + ": the neutral of a master of "
@@ -155,28 +160,34 @@ public final class ExternalSimplifierErrors {
     }
 
     /**
-     * The neutral as OBJ text, positions and triangles only, every part in one mesh. Vertices at
-     * the same position (the UV seams and the parts' shared borders, which our model splits) are
-     * welded, so the tools see one connected surface instead of cuts they would treat as
-     * boundaries, as meshoptimizer, which welds by position itself, does; a triangle welding makes
-     * degenerate is left out.
+     * The neutral as OBJ text, positions and triangles only, every part in one mesh. With {@code
+     * weld}, vertices at the same position (the UV seams and the parts' shared borders, which our
+     * model splits) are welded, so the tools see one connected surface instead of cuts they would
+     * treat as boundaries, as meshoptimizer, which welds by position itself, does; a triangle
+     * welding makes degenerate is left out.
+     *
+     * @param weld false writes every vertex of ours as its own, seams split: the input the issue's
+     *     fast-simplification figures evidently came from (BENCHMARKS.md)
      */
-    static byte[] neutralObj(MorphMesh m) {
+    static byte[] neutralObj(MorphMesh m, boolean weld) {
         Mesh b = m.base();
         float[] p = b.positionsView();
         int[] tris = PoseDistances.triangles(b);
         Map<List<Integer>, Integer> welded = new HashMap<>();
         int[] to = new int[b.vertexCount()];
         StringBuilder s = new StringBuilder();
-        s.append("# mobiface master neutral, positions welded, ")
+        s.append("# mobiface master neutral, positions ")
+                .append(weld ? "welded, " : "as our vertices (seams split), ")
                 .append(tris.length / 3)
                 .append(" triangles before dropping degenerate ones\n");
         for (int v = 0; v < to.length; v++) {
             List<Integer> key =
-                    List.of(
-                            Float.floatToIntBits(p[3 * v]),
-                            Float.floatToIntBits(p[3 * v + 1]),
-                            Float.floatToIntBits(p[3 * v + 2]));
+                    weld
+                            ? List.of(
+                                    Float.floatToIntBits(p[3 * v]),
+                                    Float.floatToIntBits(p[3 * v + 1]),
+                                    Float.floatToIntBits(p[3 * v + 2]))
+                            : List.of(v);
             Integer w = welded.get(key);
             if (w == null) {
                 w = welded.size();

@@ -31,7 +31,7 @@ class ExternalSimplifierErrorsTest {
         MorphMesh master = sphere();
         ExternalSimplifierErrors.writeAtomically(
                 dir.resolve(ExternalSimplifierErrors.MASTER),
-                ExternalSimplifierErrors.neutralObj(master));
+                ExternalSimplifierErrors.neutralObj(master, true));
         Mesh back = ExternalSimplifierErrors.read(dir, ExternalSimplifierErrors.MASTER);
         assertTrue(
                 back.vertexCount() < master.base().vertexCount(),
@@ -64,6 +64,16 @@ class ExternalSimplifierErrorsTest {
         List<PoseDistances.Pose> poses = PoseDistances.measure(master, level, 2000, 1);
         assertEquals(1 + master.targets().size(), poses.size());
         assertEquals(0, PoseDistances.worstHausdorff(poses), 1e-4);
+    }
+
+    @Test
+    void theUnweldedExportKeepsEveryVertexAndTriangle(@TempDir Path dir) throws IOException {
+        MorphMesh master = sphere();
+        Files.write(dir.resolve("split.obj"), ExternalSimplifierErrors.neutralObj(master, false));
+        Mesh back = ExternalSimplifierErrors.read(dir, "split.obj");
+        assertEquals(master.base().vertexCount(), back.vertexCount());
+        assertArrayEquals(master.base().positionsView(), back.positionsView());
+        assertEquals(master.base().triangleCount(), back.triangleCount());
     }
 
     @Test
