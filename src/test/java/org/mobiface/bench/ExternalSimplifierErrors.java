@@ -91,6 +91,17 @@ public final class ExternalSimplifierErrors {
             throw InvalidInputException.of(
                     "arguments", "give one of --export DIR and --external DIR");
         }
+        if (external != null) {
+            for (int n : levels) {
+                for (String tool : TOOLS) {
+                    Path f = external.resolve(tool + "-" + n + ".obj");
+                    if (!Files.isRegularFile(f)) {
+                        throw InvalidInputException.of(
+                                f.toString(), "not found (run tools/compare-simplifiers.py first)");
+                    }
+                }
+            }
+        }
         MorphMesh master = DefaultHead.generate();
         if (export != null) {
             Files.createDirectories(export);
