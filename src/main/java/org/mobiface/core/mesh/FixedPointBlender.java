@@ -90,6 +90,11 @@ public final class FixedPointBlender {
         return positionBits;
     }
 
+    /** The guard bits normals are accumulated with (0..8). */
+    int normalGuardBits() {
+        return normalBits;
+    }
+
     public int vertexCount() {
         return basePositions.length / 3;
     }

@@ -112,6 +112,105 @@ class FixedPointBlenderTest {
         }
     }
 
+    /**
+     * The class comment's formula computed straightforwardly: vertex by vertex in target order,
+     * each product the 64-bit one rounded halves up, the guard bits dropped once at the end. The
+     * blender gives the same bits on the default head's master and its 922-triangle level, with 1,
+     * 3 and all targets active, for weights in [−1,1] (0, ±1 and steps of 2^−16 among them) and
+     * beyond.
+     */
+    @Test
+    void givesTheReferenceBitForBitOnTheDefaultHeadsLevels() throws Exception {
+        for (String model : new String[] {"default-head-922", "default-head"}) {
+            MorphMesh mesh = org.mobiface.bench.BenchModels.load(model);
+            FixedPointBlender blender = new FixedPointBlender(mesh);
+            int targets = mesh.targets().size();
+            int len = mesh.base().vertexCount() * 3;
+            int[] pos = new int[len];
+            int[] nrm = new int[len];
+            int[] posOnly = new int[len];
+            Random rnd = new Random(41);
+            for (int active : new int[] {1, 3, targets}) {
+                for (int trial = 0; trial < 12; trial++) {
+                    float[] w = new float[targets];
+                    for (int k = 0; k < active; k++) {
+                        int t = active == targets ? k : rnd.nextInt(targets);
+                        w[t] = specialOrRandomWeight(rnd, trial == 0 ? k : -1);
+                    }
+                    blender.blend(w, pos, nrm);
+                    blender.blend(w, posOnly, null);
+                    String what = model + ", " + active + " active, trial " + trial;
+                    int[] p = reference(mesh, w, true, blender.guardBits());
+                    assertArrayEquals(p, pos, what);
+                    assertArrayEquals(p, posOnly, what);
+                    assertArrayEquals(
+                            reference(mesh, w, false, blender.normalGuardBits()), nrm, what);
+                }
+            }
+        }
+    }
+
+    /** Weights where a product's rounding or a loop's choice could go wrong, then random ones. */
+    private static float specialOrRandomWeight(Random rnd, int which) {
+        float[] special = {
+            1f,
+            -1f,
+            0f,
+            1f / 65536f,
+            -1f / 65536f,
+            0.9f / 65536f,
+            1.5f / 65536f,
+            3f / 65536f,
+            0.5f,
+            -0.5f,
+            1.25f,
+            -7f,
+            65535f / 65536f,
+            -65535f / 65536f,
+            32769f / 65536f
+        };
+        if (which >= 0 && which < special.length) {
+            return special[which];
+        }
+        switch (rnd.nextInt(6)) {
+            case 0:
+                return special[rnd.nextInt(special.length)];
+            case 1:
+                return (rnd.nextInt(9) - 4) / 65536f;
+            default:
+                return rnd.nextFloat() * 2 - 1;
+        }
+    }
+
+    private static int[] reference(MorphMesh mesh, float[] w, boolean positions, int bits) {
+        float[] base = positions ? mesh.base().positionsView() : mesh.base().normalsView();
+        long[] a = new long[base.length];
+        for (int i = 0; i < base.length; i++) {
+            a[i] = (long) FixedPoint.toFixed(base[i]) << bits;
+        }
+        float scale = Math.scalb(1f, 16 + bits);
+        for (int t = 0; t < mesh.targets().size(); t++) {
+            if (!(Math.abs(w[t]) >= 1f / 65536f)) {
+                continue;
+            }
+            long wf = FixedPoint.toFixed(Math.max(-1f, Math.min(1f, w[t])));
+            MorphTarget mt = mesh.targets().get(t);
+            float[] d = positions ? mt.positionDeltasView() : mt.normalDeltasView();
+            for (int j = 0; j < mt.size(); j++) {
+                for (int c = 0; c < 3; c++) {
+                    long fixed = Math.round(d[3 * j + c] * scale);
+                    a[3 * mt.verticesView()[j] + c] += (wf * fixed + 0x8000) >> 16;
+                }
+            }
+        }
+        long half = bits == 0 ? 0 : 1L << (bits - 1);
+        int[] r = new int[a.length];
+        for (int i = 0; i < a.length; i++) {
+            r[i] = (int) ((a[i] + half) >> bits);
+        }
+        return r;
+    }
+
     @Test
     void zeroWeightsGiveTheConvertedBaseExactly() {
         FixedPointBlender blender = new FixedPointBlender(UNIT);
