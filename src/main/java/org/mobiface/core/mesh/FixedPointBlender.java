@@ -52,6 +52,8 @@ public final class FixedPointBlender {
     private final int[] runLength;
     private final int[][] positionDeltas;
     private final int[][] normalDeltas;
+    private final int[] positionLargest;
+    private final int[] normalLargest;
     private final ActiveTargets active;
     private int[] scratchPositions;
     private int[] scratchNormals;
@@ -80,6 +82,8 @@ public final class FixedPointBlender {
         this.runLength = runs.length;
         this.positionDeltas = sparse.atOutput(toFixed(sparse.positionDeltas, ps));
         this.normalDeltas = sparse.atOutput(toFixed(sparse.normalDeltas, ns));
+        this.positionLargest = largest(positionDeltas);
+        this.normalLargest = largest(normalDeltas);
         this.active = new ActiveTargets(sparse.targetCount(), maxActiveTargets);
     }
 
@@ -110,11 +114,11 @@ public final class FixedPointBlender {
     public void blend(float[] weights, int[] outPositions, int[] outNormals) {
         active.select(weights);
         System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        addDeltas(positionDeltas, outPositions);
+        addDeltas(positionDeltas, positionLargest, outPositions);
         dropGuardBits(outPositions, basePositions.length, positionBits);
         if (outNormals != null) {
             System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-            addDeltas(normalDeltas, outNormals);
+            addDeltas(normalDeltas, normalLargest, outNormals);
             dropGuardBits(outNormals, baseNormals.length, normalBits);
         }
     }
@@ -148,33 +152,83 @@ public final class FixedPointBlender {
 
     /**
      * A += round(W·D / 65536) run by run, one index for output and deltas, short gaps bridged (see
-     * SparseTargets), in int arithmetic only: {@link #product} is the 64-bit rounding exactly, in a
-     * form C2 vectorises.
+     * SparseTargets), in int arithmetic only, each loop the 64-bit rounding exactly in a form C2
+     * vectorises: the plain int product where the target's largest delta lets W·D + 2^15 fit an int
+     * ({@link #narrow}), else {@link #split} (the weight's sign taken out of the loop).
      */
-    private void addDeltas(int[][] deltas, int[] out) {
+    private void addDeltas(int[][] deltas, int[] largest, int[] out) {
         for (int a = 0; a < active.count; a++) {
             int t = active.index[a];
             int w = weight(active.weight[a]);
             int[] d = deltas[t];
-            for (int r = runStart[t], end = runStart[t + 1]; r < end; r++) {
-                for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
-                    out[i] += product(w, d[i]);
-                }
+            int from = runStart[t];
+            int to = runStart[t + 1];
+            if (narrow(w, largest[t])) {
+                addNarrow(w, d, from, to, out);
+            } else if (w >= 0) {
+                addSplit(w, d, from, to, out);
+            } else {
+                addSplitNegated(-w, d, from, to, out);
+            }
+        }
+    }
+
+    private void addNarrow(int w, int[] d, int fromRun, int toRun, int[] out) {
+        for (int r = fromRun; r < toRun; r++) {
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] += (w * d[i] + 0x8000) >> 16;
+            }
+        }
+    }
+
+    private void addSplit(int m, int[] d, int fromRun, int toRun, int[] out) {
+        for (int r = fromRun; r < toRun; r++) {
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] += split(m, d[i]);
+            }
+        }
+    }
+
+    /** w·d = (−w)·(−d): the product for a negative weight −m. */
+    private void addSplitNegated(int m, int[] d, int fromRun, int toRun, int[] out) {
+        for (int r = fromRun; r < toRun; r++) {
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] += split(m, -d[i]);
             }
         }
     }
 
     /**
+     * Whether {@code (w·d + 0x8000) >> 16} in int arithmetic is the 64-bit rounding for every |d| ≤
+     * largest: when |w·d| + 2^15 stays within the int range nothing wraps. At weight 1/36 (every
+     * target of the default head active) this holds for all its position deltas.
+     */
+    static boolean narrow(int w, int largest) {
+        return Math.abs(w) * (long) largest <= Integer.MAX_VALUE - 0x8000;
+    }
+
+    /**
      * {@code (int) ((w·(long) d + 0x8000) >> 16)}, the 16.16 product rounded halves up, for |w| ≤
-     * 2^16 and |d| < 2^30, with 32-bit ints only. Split d = h·2^16 + m·2^8 + l (m and l bytes,
-     * unsigned; h = d >> 16 carries the sign); then ⌊(w·d + 2^15) / 2^16⌋ = w·h + ⌊(w·m + ⌊(w·l +
-     * 2^15) / 2^8⌋) / 2^8⌋, since an integer multiple of the divisor comes out of a floor whole.
-     * Every term stays below 2^30 in magnitude. A 32×32→64 multiply is what a handset's ARM does in
-     * one instruction; the JIT on this JVM cannot vectorise the long one, but it does this.
+     * 2^16 and |d| < 2^30, with 32-bit ints only: {@link #split} of w and d, or of −w and −d for a
+     * negative w (the same product).
      */
     static int product(int w, int d) {
-        int low = (w * (d & 0xff) + 0x8000) >> 8;
-        return w * (d >> 16) + ((w * ((d >> 8) & 0xff) + low) >> 8);
+        return w >= 0 ? split(w, d) : split(-w, -d);
+    }
+
+    /**
+     * {@link #product} for 0 ≤ m ≤ 2^16: split d = h·2^16 + l (l the low half, unsigned; h = d >>
+     * 16 carries the sign); then ⌊(m·d + 2^15) / 2^16⌋ = m·h + ⌊(m·l + 2^15) / 2^16⌋, since an
+     * integer multiple of the divisor comes out of a floor whole. m·l + 2^15 is at most 2^16·(2^16
+     * − 1) + 2^15 < 2^32 and never negative, so the unsigned shift {@code >>>} gets it exactly
+     * although it may not fit a signed int, and the rest is exact modulo 2^32: the result is the
+     * 64-bit one for every int d whose product fits an int (with |d| < 2^30 it is below 2^30). Two
+     * multiplies, where a signed weight would need the low half cut into bytes (three). A 32×32→64
+     * multiply is what a handset's ARM does in one instruction; the JIT on this JVM cannot
+     * vectorise the long one, but it does this.
+     */
+    static int split(int m, int d) {
+        return m * (d >> 16) + ((m * (d & 0xffff) + 0x8000) >>> 16);
     }
 
     /** R = round(A / 2^bits), halves up (arithmetic shift floors). */
@@ -203,6 +257,17 @@ public final class FixedPointBlender {
             s--;
         }
         return s;
+    }
+
+    /** Per target, the largest |D| of its deltas. */
+    private static int[] largest(int[][] deltas) {
+        int[] out = new int[deltas.length];
+        for (int t = 0; t < deltas.length; t++) {
+            for (int d : deltas[t]) {
+                out[t] = Math.max(out[t], Math.abs(d));
+            }
+        }
+        return out;
     }
 
     /** The weight in 16.16, clamped to [−1,1] so the constructor's range check holds. */
