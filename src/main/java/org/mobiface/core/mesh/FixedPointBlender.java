@@ -17,8 +17,9 @@ import java.nio.IntBuffer;
  * moves comes out as exactly the 16.16 base, frame after frame), D the sparse deltas converted with
  * 16+s fractional bits, both once, at construction; W_i is the weight in 16.16, each product is the
  * 64-bit product rounded (halves up, as {@link FixedPoint#mul}; a handset does it with one 32×32→64
- * multiply), computed exactly in 32-bit ints here ({@link #product}), and the output array itself
- * accumulates A before a last pass shifts it down to 16.16. The guard bits s (0..8, {@link
+ * multiply), computed exactly in 32-bit ints here ({@link #product}). The output array itself
+ * accumulates A where some target's runs reach (elsewhere it is a copy of the 16.16 base), and the
+ * last active target's pass shifts it down to 16.16 as it adds. The guard bits s (0..8, {@link
  * #guardBits()}) are the most the model's worst case leaves room for: a head in metres gets 8.
  * Without them every active target would add up to half a step of rounding (25 targets at weight 1
  * on a 10 cm head missed the 10^−4-of-the-diagonal mark).
@@ -47,6 +48,8 @@ public final class FixedPointBlender {
     private final int normalBits;
     private final int[] basePositions;
     private final int[] baseNormals;
+    private final int[] widePositions;
+    private final int[] wideNormals;
     private final int[] runStart;
     private final int[] runOffset;
     private final int[] runLength;
@@ -55,6 +58,7 @@ public final class FixedPointBlender {
     private final int[] positionLargest;
     private final int[] normalLargest;
     private final ActiveTargets active;
+    private final RunCover cover;
     private int[] scratchPositions;
     private int[] scratchNormals;
 
@@ -73,8 +77,8 @@ public final class FixedPointBlender {
         this.normalBits = guardBits(worstCase(mesh, sparse, false), "normal");
         float ps = Math.scalb(1f, 16 + positionBits);
         float ns = Math.scalb(1f, 16 + normalBits);
-        this.basePositions = toFixedThenShift(mesh.base().positionsView(), positionBits);
-        this.baseNormals = toFixedThenShift(mesh.base().normalsView(), normalBits);
+        this.basePositions = toFixed(mesh.base().positionsView(), 65536f);
+        this.baseNormals = toFixed(mesh.base().normalsView(), 65536f);
         // product(w, 0) is exactly 0, so bridging the short gaps changes no bit.
         SparseTargets.Runs runs = sparse.bridged(SparseTargets.BRIDGED_GAP);
         this.runStart = runs.start;
@@ -85,6 +89,9 @@ public final class FixedPointBlender {
         this.positionLargest = largest(positionDeltas);
         this.normalLargest = largest(normalDeltas);
         this.active = new ActiveTargets(sparse.targetCount(), maxActiveTargets);
+        this.cover = new RunCover(runs, basePositions.length);
+        this.widePositions = widened(basePositions, positionBits, cover);
+        this.wideNormals = widened(baseNormals, normalBits, cover);
     }
 
     /**
@@ -113,13 +120,15 @@ public final class FixedPointBlender {
      */
     public void blend(float[] weights, int[] outPositions, int[] outNormals) {
         active.select(weights);
-        System.arraycopy(basePositions, 0, outPositions, 0, basePositions.length);
-        addDeltas(positionDeltas, positionLargest, outPositions);
-        dropGuardBits(outPositions, basePositions.length, positionBits);
+        blend(
+                positionDeltas,
+                positionLargest,
+                basePositions,
+                widePositions,
+                positionBits,
+                outPositions);
         if (outNormals != null) {
-            System.arraycopy(baseNormals, 0, outNormals, 0, baseNormals.length);
-            addDeltas(normalDeltas, normalLargest, outNormals);
-            dropGuardBits(outNormals, baseNormals.length, normalBits);
+            blend(normalDeltas, normalLargest, baseNormals, wideNormals, normalBits, outNormals);
         }
     }
 
@@ -151,49 +160,109 @@ public final class FixedPointBlender {
     }
 
     /**
-     * A += round(W·D / 65536) run by run, one index for output and deltas, short gaps bridged (see
-     * SparseTargets), in int arithmetic only, each loop the 64-bit rounding exactly in a form C2
-     * vectorises: the plain int product where the target's largest delta lets W·D + 2^15 fit an int
-     * ({@link #narrow}), else {@link #split} (the weight's sign taken out of the loop).
+     * One array's R: A = B + Σ round(W·D / 65536), R = round(A / 2^bits). The output starts as a
+     * copy of {@code wide}: the 16.16 base where no target's run reaches, so it needs no shift, and
+     * B plus half a step where one does (see {@link #widened}); the active targets' passes add to
+     * it there. The sum is in int arithmetic, which wraps modulo 2^32, and its value fits an int,
+     * so the passes may come in any order and give the same bits: the one whose runs cover the most
+     * components goes last and drops the guard bits as it adds (the third pass over the whole
+     * output that this replaces cost 0.2 to 0.3 of the copy floor on the master with one target
+     * active), and only the rest of the touched components ({@link RunCover}) are shifted down
+     * after it.
      */
-    private void addDeltas(int[][] deltas, int[] largest, int[] out) {
+    private void blend(int[][] deltas, int[] largest, int[] base, int[] wide, int bits, int[] out) {
+        int last = -1;
         for (int a = 0; a < active.count; a++) {
-            int t = active.index[a];
-            int w = weight(active.weight[a]);
-            int[] d = deltas[t];
-            int from = runStart[t];
-            int to = runStart[t + 1];
-            if (narrow(w, largest[t])) {
-                addNarrow(w, d, from, to, out);
-            } else if (w >= 0) {
-                addSplit(w, d, from, to, out);
+            if (last < 0 || cover.covered(active.index[a]) > cover.covered(active.index[last])) {
+                last = a;
+            }
+        }
+        if (last < 0) {
+            System.arraycopy(base, 0, out, 0, base.length);
+            return;
+        }
+        RunCover c = cover;
+        System.arraycopy(wide, 0, out, 0, wide.length);
+        for (int a = 0; a < active.count; a++) {
+            if (a != last) {
+                add(a, deltas, largest, out, 0);
+            }
+        }
+        add(last, deltas, largest, out, bits);
+        if (bits > 0) {
+            int t = active.index[last];
+            for (int k = c.shiftedFrom[t]; k < c.shiftedFrom[t + 1]; k++) {
+                for (int i = c.shiftedStart[k], e = c.shiftedEnd[k]; i < e; i++) {
+                    out[i] >>= bits;
+                }
+            }
+        }
+    }
+
+    /**
+     * Active target a's pass: {@code out[i] = (out[i] + round(W·D[i] / 65536)) >> bits} over its
+     * runs (one index for every array, short gaps bridged, see SparseTargets), in int arithmetic
+     * only, each loop the 64-bit rounding exactly in a form C2 vectorises: the plain int product
+     * where the target's largest delta lets W·D + 2^15 fit an int ({@link #narrow}), else {@link
+     * #split} (the weight's sign taken out of the loop).
+     */
+    private void add(int a, int[][] deltas, int[] largest, int[] out, int bits) {
+        int t = active.index[a];
+        int w = weight(active.weight[a]);
+        int[] d = deltas[t];
+        int from = runStart[t];
+        int to = runStart[t + 1];
+        if (narrow(w, largest[t])) {
+            addNarrow(w, d, out, bits, from, to);
+        } else if (w >= 0) {
+            addSplit(w, d, out, bits, from, to);
+        } else {
+            addSplitNegated(-w, d, out, bits, from, to);
+        }
+    }
+
+    private void addNarrow(int w, int[] d, int[] out, int bits, int fromRun, int toRun) {
+        for (int r = fromRun; r < toRun; r++) {
+            int e = runOffset[r] + runLength[r];
+            if (bits == 0) {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] += ((w * d[i] + 0x8000) >> 16);
+                }
             } else {
-                addSplitNegated(-w, d, from, to, out);
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] = (out[i] + ((w * d[i] + 0x8000) >> 16)) >> bits;
+                }
             }
         }
     }
 
-    private void addNarrow(int w, int[] d, int fromRun, int toRun, int[] out) {
+    private void addSplit(int m, int[] d, int[] out, int bits, int fromRun, int toRun) {
         for (int r = fromRun; r < toRun; r++) {
-            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
-                out[i] += (w * d[i] + 0x8000) >> 16;
+            int e = runOffset[r] + runLength[r];
+            if (bits == 0) {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] += split(m, d[i]);
+                }
+            } else {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] = (out[i] + split(m, d[i])) >> bits;
+                }
             }
         }
     }
 
-    private void addSplit(int m, int[] d, int fromRun, int toRun, int[] out) {
+    /** w·d = (−w)·(−d): {@link #addSplit} for a negative weight −m. */
+    private void addSplitNegated(int m, int[] d, int[] out, int bits, int fromRun, int toRun) {
         for (int r = fromRun; r < toRun; r++) {
-            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
-                out[i] += split(m, d[i]);
-            }
-        }
-    }
-
-    /** w·d = (−w)·(−d): the product for a negative weight −m. */
-    private void addSplitNegated(int m, int[] d, int fromRun, int toRun, int[] out) {
-        for (int r = fromRun; r < toRun; r++) {
-            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
-                out[i] += split(m, -d[i]);
+            int e = runOffset[r] + runLength[r];
+            if (bits == 0) {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] += split(m, -d[i]);
+                }
+            } else {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] = (out[i] + split(m, -d[i])) >> bits;
+                }
             }
         }
     }
@@ -229,17 +298,6 @@ public final class FixedPointBlender {
      */
     static int split(int m, int d) {
         return m * (d >> 16) + ((m * (d & 0xffff) + 0x8000) >>> 16);
-    }
-
-    /** R = round(A / 2^bits), halves up (arithmetic shift floors). */
-    private static void dropGuardBits(int[] out, int length, int bits) {
-        if (bits == 0) {
-            return;
-        }
-        int half = 1 << (bits - 1);
-        for (int i = 0; i < length; i++) {
-            out[i] = (out[i] + half) >> bits;
-        }
     }
 
     /** The most guard bits (≤ 8) that keep the worst case within 2^30, leaving a factor 2. */
@@ -299,13 +357,17 @@ public final class FixedPointBlender {
     }
 
     /**
-     * The base rounded to 16.16 first and then widened exactly, so that a vertex no active target
-     * moves comes out as exactly {@code FixedPoint.toFixed} of the base, frame after frame.
+     * Where some target's runs reach, the 16.16 base widened exactly by the guard bits plus half of
+     * their step: A starts there, so R = A >> bits rounds halves up, and a component no active
+     * target moves comes out as exactly the 16.16 base. Elsewhere the 16.16 base itself.
      */
-    private static int[] toFixedThenShift(float[] values, int bits) {
-        int[] out = new int[values.length];
-        for (int i = 0; i < values.length; i++) {
-            out[i] = FixedPoint.toFixed(values[i]) << bits;
+    private static int[] widened(int[] base, int bits, RunCover cover) {
+        int half = bits == 0 ? 0 : 1 << (bits - 1);
+        int[] out = base.clone();
+        for (int k = 0; k < cover.touchedStart.length; k++) {
+            for (int i = cover.touchedStart[k]; i < cover.touchedEnd[k]; i++) {
+                out[i] = (base[i] << bits) + half;
+            }
         }
         return out;
     }

@@ -150,6 +150,36 @@ class FixedPointBlenderTest {
         }
     }
 
+    /**
+     * More targets than one 64-bit word of the run cover's masks, on a head-sized model in metres
+     * and one of radius 1 (fewer guard bits): still the reference's bits, the single-target frames
+     * (one pass adds and drops the guard bits) included.
+     */
+    @Test
+    void givesTheReferenceBitForBitWithSeventyTargets() {
+        for (MorphMesh mesh :
+                new MorphMesh[] {
+                    TestMorphMeshes.sphere(4, 0.1f, 24, 32, 70, 0.5),
+                    TestMorphMeshes.sphere(5, 1f, 24, 32, 70, 0.5)
+                }) {
+            FixedPointBlender blender = new FixedPointBlender(mesh);
+            int len = mesh.base().vertexCount() * 3;
+            int[] pos = new int[len];
+            int[] nrm = new int[len];
+            Random rnd = new Random(42);
+            for (int trial = 0; trial < 60; trial++) {
+                float[] w = new float[70];
+                int active = trial % 3 == 0 ? 1 : trial % 3 == 1 ? 3 : 70;
+                for (int k = 0; k < active; k++) {
+                    w[active == 70 ? k : rnd.nextInt(70)] = specialOrRandomWeight(rnd, -1);
+                }
+                blender.blend(w, pos, nrm);
+                assertArrayEquals(reference(mesh, w, true, blender.guardBits()), pos);
+                assertArrayEquals(reference(mesh, w, false, blender.normalGuardBits()), nrm);
+            }
+        }
+    }
+
     /** Weights where a product's rounding or a loop's choice could go wrong, then random ones. */
     private static float specialOrRandomWeight(Random rnd, int which) {
         float[] special = {
