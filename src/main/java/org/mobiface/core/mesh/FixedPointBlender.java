@@ -202,9 +202,9 @@ public final class FixedPointBlender {
     /**
      * Active target a's pass: {@code out[i] = (out[i] + round(W·D[i] / 65536)) >> bits} over its
      * runs (one index for every array, short gaps bridged, see SparseTargets), in int arithmetic
-     * only, each loop the 64-bit rounding exactly in a form C2 vectorises: the plain int product
-     * where the target's largest delta lets W·D + 2^15 fit an int ({@link #narrow}), else {@link
-     * #split} (the weight's sign taken out of the loop).
+     * only, each loop the 64-bit rounding exactly in a form C2 vectorises: ±D for a weight of ±1,
+     * the plain int product where the target's largest delta lets W·D + 2^15 fit an int ({@link
+     * #narrow}), else {@link #split} (the weight's sign taken out of the loop).
      */
     private void add(int a, int[][] deltas, int[] largest, int[] out, int bits) {
         int t = active.index[a];
@@ -212,12 +212,31 @@ public final class FixedPointBlender {
         int[] d = deltas[t];
         int from = runStart[t];
         int to = runStart[t + 1];
-        if (narrow(w, largest[t])) {
+        if (w == FixedPoint.ONE || w == -FixedPoint.ONE) {
+            addWhole(w > 0, d, out, bits, from, to);
+        } else if (narrow(w, largest[t])) {
             addNarrow(w, d, out, bits, from, to);
         } else if (w >= 0) {
             addSplit(w, d, out, bits, from, to);
         } else {
             addSplitNegated(-w, d, out, bits, from, to);
+        }
+    }
+
+    /** Weight ±1: (±2^16·d + 2^15) >> 16 is ±d exactly, no multiply. */
+    private void addWhole(boolean plus, int[] d, int[] out, int bits, int fromRun, int toRun) {
+        int sign = plus ? 0 : -1;
+        for (int r = fromRun; r < toRun; r++) {
+            int e = runOffset[r] + runLength[r];
+            if (bits == 0) {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] += (d[i] ^ sign) - sign;
+                }
+            } else {
+                for (int i = runOffset[r]; i < e; i++) {
+                    out[i] = (out[i] + ((d[i] ^ sign) - sign)) >> bits;
+                }
+            }
         }
     }
 
