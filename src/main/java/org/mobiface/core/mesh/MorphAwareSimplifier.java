@@ -51,6 +51,12 @@ import org.mobiface.core.InvalidInputException;
  * option; a null argument is a {@link NullPointerException}. Non-manifold edges are not refused:
  * their end vertices are locked and counted in {@link Result#nonManifoldEdgeCount()} (best effort).
  *
+ * <p>Sparse poses: a target moves part of the face, and a vertex none of whose triangles it moves
+ * has in that pose the neutral's plane quadric, normals and fold checks. The stages work only on
+ * the poses that move something ({@link PosePositions#moved}, {@link PoseQuadrics#evaluated},
+ * {@link InputNormals#moved}) and take the neutral's doubles for the others, in the same places of
+ * the same sums, so the result is bit for bit the one the dense pose loops give.
+ *
  * <p>Deterministic (ties broken on vertex indices, no hash order anywhere). Stateless and
  * thread-safe: each call works on its own arrays.
  */
@@ -609,15 +615,21 @@ public final class MorphAwareSimplifier {
      * * 3} (from the positions and winding, not from the stored normals, which a file may lack or
      * have inverted); and {@link #stored}, the input's own normals of every vertex index and pose
      * where they agree with the summed ones (0 where they do not), {@code (vertex * poses + pose) *
-     * 3}. Made by {@link #sumInputNormals}; read only after that.
+     * 3}. And {@link #moved}: by position vertex, {@link PosePositions#words} longs, bit p set
+     * where its position, its summed normal or the stored normal of any of its vertex indices in
+     * pose p differs from the neutral's, bit for bit (never for pose 0): in a pose where none of a
+     * triangle's corners has it set, the fold checks find what they find in the neutral. Made by
+     * {@link #sumInputNormals}; read only after that.
      */
     static final class InputNormals {
         final float[] summed;
         final float[] stored;
+        final long[] moved;
 
-        InputNormals(float[] summed, float[] stored) {
+        InputNormals(float[] summed, float[] stored, long[] moved) {
             this.summed = summed;
             this.stored = stored;
+            this.moved = moved;
         }
     }
 
@@ -917,8 +929,10 @@ public final class MorphAwareSimplifier {
     /**
      * Per pose, each position vertex's sum of the area-weighted normals of its input triangles: the
      * input surface's orientation there, from its positions and winding (not from its stored
-     * normals, which a file may lack or have inverted); and the stored normals of every pose where
-     * they agree with it (0 where they do not).
+     * normals, which a file may lack or have inverted); the stored normals of every pose where they
+     * agree with it (0 where they do not); and the poses that change any of them or the position
+     * ({@link InputNormals#moved}). A triangle's normal in a pose that moves none of its corners is
+     * its neutral one, computed once; the sums are the same.
      *
      * @param positions every pose's positions ({@link #loadPoses})
      * @param mesh read only: the input triangles ({@code tri}), which of them count ({@code
@@ -930,18 +944,79 @@ public final class MorphAwareSimplifier {
         boolean[] triAlive = mesh.triAlive;
         int nv = base.vertexCount(), poses = positions.count, nt = triAlive.length;
         float[] inputNormal = new float[poses * nv * 3];
-        double[] n = new double[3];
+        // A position vertex whose triangles' corners a pose does not move sums the same floats
+        // in the same order as in the neutral: only the other poses are summed, and those take
+        // a copy of the neutral's sum.
+        int words = positions.words;
+        long[] own = new long[nv * words];
         for (int t = 0; t < nt; t++) {
             if (!triAlive[t]) {
                 continue;
             }
-            for (int p = 0; p < poses; p++) {
-                double len = positions.normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n);
+            for (int w = 0; w < words; w++) {
+                long m = positions.moved[tri[3 * t] * words + w];
+                m |= positions.moved[tri[3 * t + 1] * words + w];
+                m |= positions.moved[tri[3 * t + 2] * words + w];
                 for (int c = 0; c < 3; c++) {
-                    int o = (rep[tri[3 * t + c]] * poses + p) * 3;
-                    for (int k = 0; k < 3; k++) {
-                        inputNormal[o + k] += (float) (n[k] * len);
+                    own[rep[tri[3 * t + c]] * words + w] |= m;
+                }
+            }
+        }
+        double[] n = new double[3], neutral = new double[3];
+        for (int t = 0; t < nt; t++) {
+            if (!triAlive[t]) {
+                continue;
+            }
+            int a = tri[3 * t], b = tri[3 * t + 1], c0 = tri[3 * t + 2];
+            int w = 0;
+            long m = 1L | own[rep[a] * words] | own[rep[b] * words] | own[rep[c0] * words];
+            // A pose that moves none of the corners has the neutral's normal: computed once. (A
+            // degenerate triangle adds zeros whatever n holds: a float sum that starts at +0 is
+            // never -0, so their sign changes nothing.)
+            double len0 = 0;
+            while (true) {
+                if (m == 0) {
+                    if (++w == words) {
+                        break;
                     }
+                    m =
+                            own[rep[a] * words + w]
+                                    | own[rep[b] * words + w]
+                                    | own[rep[c0] * words + w];
+                    continue;
+                }
+                int p = (w << 6) + Long.numberOfTrailingZeros(m);
+                m &= m - 1;
+                double len;
+                if (p == 0 || positions.moves(p, a, b, c0)) {
+                    len = positions.normal(p, a, b, c0, n);
+                    if (p == 0) {
+                        len0 = len;
+                        System.arraycopy(n, 0, neutral, 0, 3);
+                    }
+                } else {
+                    len = len0;
+                    System.arraycopy(neutral, 0, n, 0, 3);
+                }
+                for (int c = 0; c < 3; c++) {
+                    int r = rep[tri[3 * t + c]];
+                    if (p == 0 || (own[r * words + (p >>> 6)] & (1L << p)) != 0) {
+                        int o = (r * poses + p) * 3;
+                        for (int k = 0; k < 3; k++) {
+                            inputNormal[o + k] += (float) (n[k] * len);
+                        }
+                    }
+                }
+            }
+        }
+        for (int r = 0; r < nv; r++) {
+            if (rep[r] != r) {
+                continue;
+            }
+            for (int p = 1; p < poses; p++) {
+                if ((own[r * words + (p >>> 6)] & (1L << p)) == 0) {
+                    System.arraycopy(
+                            inputNormal, r * poses * 3, inputNormal, (r * poses + p) * 3, 3);
                 }
             }
         }
@@ -975,7 +1050,32 @@ public final class MorphAwareSimplifier {
                 }
             }
         }
-        return new InputNormals(inputNormal, storedNormal);
+        long[] moved = new long[nv * words];
+        for (int i = 0; i < nv; i++) {
+            int r = rep[i];
+            for (int w = 0; w < words; w++) {
+                moved[r * words + w] |= positions.moved[i * words + w];
+            }
+            for (int p = 1; p < poses; p++) {
+                if (differs(storedNormal, i, p, poses)
+                        || (r == i && differs(inputNormal, i, p, poses))) {
+                    moved[r * words + (p >>> 6)] |= 1L << p;
+                }
+            }
+        }
+        return new InputNormals(inputNormal, storedNormal, moved);
+    }
+
+    /** Whether vertex i's three floats at {@code (i * poses + p) * 3} differ from pose 0's. */
+    private static boolean differs(float[] perPose, int i, int p, int poses) {
+        int o = (i * poses + p) * 3, o0 = i * poses * 3;
+        for (int k = 0; k < 3; k++) {
+            if (Float.floatToRawIntBits(perPose[o + k])
+                    != Float.floatToRawIntBits(perPose[o0 + k])) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**
@@ -1011,21 +1111,52 @@ public final class MorphAwareSimplifier {
         int[] recorded = new int[nv];
         int[] known = new int[nv * cap];
         boolean[] overflow = new boolean[nv];
+        // A pose keeps the neutral's key and, among themselves, the neutral's order for the
+        // vertices it does not move: only the moved ones are sorted, then merged in, which makes
+        // the order a full sort by (key, index) makes. A pair of two unmoved vertices was met in
+        // the neutral at the same distance and in the same order, and meeting it again changes
+        // nothing (it is known, or one of the two overflowed, or it is too far): it is skipped.
+        int[] neutralOrder = new int[reps];
+        double[] neutralKey = new double[reps];
+        boolean[] still = new boolean[reps];
+        int[] moved = new int[reps];
         for (int p = 0; p < poses; p++) {
-            for (int k = 0; k < reps; k++) {
-                int v = list[k];
-                int o = (v * poses + p) * 3;
-                key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
-                order[k] = k;
+            if (p == 0) {
+                for (int k = 0; k < reps; k++) {
+                    int o = list[k] * poses * 3;
+                    key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
+                    order[k] = k;
+                }
+                sortByKey(order, sortScratch, key, 0, reps);
+                System.arraycopy(order, 0, neutralOrder, 0, reps);
+                System.arraycopy(key, 0, neutralKey, 0, reps);
+            } else {
+                int m = 0;
+                for (int k = 0; k < reps; k++) {
+                    int v = list[k];
+                    still[k] = !positions.moves(v, p);
+                    if (still[k]) {
+                        key[k] = neutralKey[k];
+                    } else {
+                        int o = (v * poses + p) * 3;
+                        key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
+                        moved[m++] = k;
+                    }
+                }
+                sortByKey(moved, sortScratch, key, 0, m);
+                mergeByKey(neutralOrder, still, moved, m, key, order);
             }
-            sortByKey(order, sortScratch, key, 0, reps);
             double reach = tol * 2.08;
             for (int a = 0; a < reps; a++) {
                 int ia = order[a];
                 int va = list[ia];
+                boolean stillA = p > 0 && still[ia];
                 for (int b = a + 1;
                         b < reps && key[order[b]] - key[ia] <= reach && !overflow[va];
                         b++) {
+                    if (stillA && still[order[b]]) {
+                        continue;
+                    }
                     int vb = list[order[b]];
                     int oa = (va * poses + p) * 3, ob = (vb * poses + p) * 3;
                     double dx = pos[oa] - pos[ob];
@@ -1130,6 +1261,42 @@ public final class MorphAwareSimplifier {
         }
     }
 
+    /**
+     * Writes into {@code out} the entries of {@code sorted} that are {@code still}, in their order,
+     * merged with the first {@code m} of {@code moved}, sorted by (key, index) as {@link
+     * #sortByKey} sorts: both inputs are sorted that way, so the result is what sorting them all
+     * gives.
+     */
+    private static void mergeByKey(
+            int[] sorted, boolean[] still, int[] moved, int m, double[] key, int[] out) {
+        int i = 0, j = 0, k = 0;
+        while (true) {
+            while (i < sorted.length && !still[sorted[i]]) {
+                i++;
+            }
+            if (i == sorted.length || j == m) {
+                break;
+            }
+            int s = sorted[i], t = moved[j];
+            int c = Double.compare(key[s], key[t]);
+            if (c < 0 || (c == 0 && s < t)) {
+                out[k++] = s;
+                i++;
+            } else {
+                out[k++] = t;
+                j++;
+            }
+        }
+        for (; i < sorted.length; i++) {
+            if (still[sorted[i]]) {
+                out[k++] = sorted[i];
+            }
+        }
+        while (j < m) {
+            out[k++] = moved[j++];
+        }
+    }
+
     private static boolean isKnown(int[] known, int[] recorded, int a, int b, int cap) {
         for (int q = 0; q < recorded[a]; q++) {
             if (known[a * cap + q] == b) {
@@ -1203,7 +1370,12 @@ public final class MorphAwareSimplifier {
     /**
      * Per pose (the first {@code errorPoses}: all when morph-aware, the neutral only otherwise):
      * area-weighted plane quadrics of the triangles, constraint planes on feature edges, and the
-     * tie-breaking point quadric in the neutral ({@link PoseQuadrics} has the algebra).
+     * tie-breaking point quadric in the neutral ({@link PoseQuadrics} has the algebra). Sparse in
+     * the poses: a vertex's quadric is summed only in the neutral and in the poses that move a
+     * corner of one of its triangles ({@link PoseQuadrics#evaluated}); in the others it would be
+     * the neutral's before the point quadric, which it keeps as its still quadric. A triangle's
+     * plane in a pose that moves none of its corners ({@link PosePositions#moved}) is its neutral
+     * plane, computed once.
      *
      * <p>Every listed triangle counts, alive or not (this loop never filtered them): a degenerate
      * one weighs its area in each pose (tiny or zero in the neutral), and a dropped part's planes
@@ -1225,36 +1397,75 @@ public final class MorphAwareSimplifier {
         double[] quadric = quadrics.quadric;
         double[] vertexArea = quadrics.vertexArea;
         PosePositions x = positions;
+        // The poses each vertex has a quadric of its own in: the neutral, and those that move a
+        // corner of any of its triangles (which includes the vertex itself).
+        long[] evaluated = quadrics.evaluated;
+        int words = quadrics.words;
+        for (int t = 0; t < nt; t++) {
+            int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+            for (int w = 0; w < words; w++) {
+                long m = x.moved[a * x.words + w] | x.moved[b * x.words + w];
+                m |= x.moved[c * x.words + w];
+                for (int k = 0; k < 3; k++) {
+                    evaluated[rep[tri[3 * t + k]] * words + w] |= m;
+                }
+            }
+        }
+        long last = errorPoses % 64 == 0 ? -1L : (1L << errorPoses) - 1;
+        for (int u = 0; u < nv; u++) {
+            for (int w = 0; w < words; w++) {
+                evaluated[u * words + w] |= x.moved[u * x.words + w];
+            }
+            evaluated[u * words] |= 1L;
+            evaluated[u * words + words - 1] &= last;
+        }
         double[] n = new double[3];
         for (int t = 0; t < nt; t++) {
+            int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+            // A pose that moves none of the corners has the neutral's plane: computed once.
+            double len0 = x.normal(0, a, b, c, n);
+            double nx0 = n[0], ny0 = n[1], nz0 = n[2];
+            double d0 = -(nx0 * x.x(0, a) + ny0 * x.y(0, a) + nz0 * x.z(0, a));
+            int ra = rep[a], rb = rep[b], rc = rep[c];
             for (int p = 0; p < errorPoses; p++) {
-                int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
-                double len = x.normal(p, a, b, c, n);
+                boolean ea = quadrics.evaluates(ra, p), eb = quadrics.evaluates(rb, p);
+                boolean ec = quadrics.evaluates(rc, p);
+                if (!(ea || eb || ec)) {
+                    continue;
+                }
+                double len = len0, nx = nx0, ny = ny0, nz = nz0, d = d0;
+                if (p > 0 && x.moves(p, a, b, c)) {
+                    len = x.normal(p, a, b, c, n);
+                    nx = n[0];
+                    ny = n[1];
+                    nz = n[2];
+                    d = -(nx * x.x(p, a) + ny * x.y(p, a) + nz * x.z(p, a));
+                }
                 if (len == 0) {
                     continue;
                 }
                 double area = len / 2;
-                double d = -(n[0] * x.x(p, a) + n[1] * x.y(p, a) + n[2] * x.z(p, a));
-                for (int k = 0; k < 3; k++) {
-                    quadrics.addPlane(
-                            p,
-                            rep[tri[3 * t + k]],
-                            n[0],
-                            n[1],
-                            n[2],
-                            d,
-                            area * partWeight[triPart[t]]);
+                double weight = area * partWeight[triPart[t]];
+                if (ea) {
+                    quadrics.addPlane(p, ra, nx, ny, nz, d, weight);
+                }
+                if (eb) {
+                    quadrics.addPlane(p, rb, nx, ny, nz, d, weight);
+                }
+                if (ec) {
+                    quadrics.addPlane(p, rc, nx, ny, nz, d, weight);
                 }
                 if (p == 0) {
-                    for (int k = 0; k < 3; k++) {
-                        vertexArea[rep[tri[3 * t + k]]] += area / 3;
-                    }
+                    vertexArea[ra] += area / 3;
+                    vertexArea[rb] += area / 3;
+                    vertexArea[rc] += area / 3;
                 }
             }
         }
         // Constraint planes along feature edges: through the edge, perpendicular to each of
         // its triangles, weighted by edge length² so they scale like the area terms.
         VertexRing ring = new VertexRing();
+        double[] plane0 = new double[5], plane = new double[5];
         for (int u = 0; u < nv; u++) {
             if (!mesh.isLivePosition(u)) {
                 continue;
@@ -1276,27 +1487,27 @@ public final class MorphAwareSimplifier {
                 if (ring.open[e] && !preserveBoundaries) {
                     continue;
                 }
+                // As above: a pose that moves none of t's corners has the neutral's plane.
+                int t0 = tri[3 * t], t1 = tri[3 * t + 1], t2 = tri[3 * t + 2];
+                double weight = partWeight[triPart[t]];
+                boolean has0 = borderPlane(x, 0, t0, t1, t2, a, b, weight, n, plane0);
                 for (int p = 0; p < errorPoses; p++) {
-                    if (x.normal(p, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2], n) == 0) {
+                    boolean eu = quadrics.evaluates(u, p), ew = quadrics.evaluates(w, p);
+                    if (!(eu || ew)) {
                         continue;
                     }
-                    double ex = x.x(p, b) - x.x(p, a), ey = x.y(p, b) - x.y(p, a);
-                    double ez = x.z(p, b) - x.z(p, a);
-                    double mx = ey * n[2] - ez * n[1];
-                    double my = ez * n[0] - ex * n[2];
-                    double mz = ex * n[1] - ey * n[0];
-                    double ml = Math.sqrt(mx * mx + my * my + mz * mz);
-                    if (ml == 0) {
-                        continue;
+                    double[] m = plane0;
+                    boolean has = has0;
+                    if (p > 0 && x.moves(p, t0, t1, t2)) {
+                        m = plane;
+                        has = borderPlane(x, p, t0, t1, t2, a, b, weight, n, plane);
                     }
-                    mx /= ml;
-                    my /= ml;
-                    mz /= ml;
-                    double d = -(mx * x.x(p, a) + my * x.y(p, a) + mz * x.z(p, a));
-                    double weight =
-                            BORDER_WEIGHT * (ex * ex + ey * ey + ez * ez) * partWeight[triPart[t]];
-                    quadrics.addPlane(p, u, mx, my, mz, d, weight);
-                    quadrics.addPlane(p, w, mx, my, mz, d, weight);
+                    if (has && eu) {
+                        quadrics.addPlane(p, u, m[0], m[1], m[2], m[3], m[4]);
+                    }
+                    if (has && ew) {
+                        quadrics.addPlane(p, w, m[0], m[1], m[2], m[3], m[4]);
+                    }
                 }
             }
         }
@@ -1304,6 +1515,7 @@ public final class MorphAwareSimplifier {
             if (rep[u] != u) {
                 continue;
             }
+            quadrics.keepStill(u);
             double w = REGULARIZATION * vertexArea[u];
             double px = x.x(0, u), py = x.y(0, u), pz = x.z(0, u);
             int q = u * errorPoses * 10;
@@ -1316,6 +1528,45 @@ public final class MorphAwareSimplifier {
             quadric[q + 9] += w * (px * px + py * py + pz * pz);
         }
         return quadrics;
+    }
+
+    /**
+     * The constraint plane through edge (a, b) of triangle (t0, t1, t2), perpendicular to it, in
+     * pose p: writes its normal, offset and weight into {@code out} (5 values) and returns true, or
+     * false where the triangle or the plane is degenerate. {@code n} is scratch.
+     */
+    private static boolean borderPlane(
+            PosePositions x,
+            int p,
+            int t0,
+            int t1,
+            int t2,
+            int a,
+            int b,
+            double partWeight,
+            double[] n,
+            double[] out) {
+        if (x.normal(p, t0, t1, t2, n) == 0) {
+            return false;
+        }
+        double ex = x.x(p, b) - x.x(p, a), ey = x.y(p, b) - x.y(p, a);
+        double ez = x.z(p, b) - x.z(p, a);
+        double mx = ey * n[2] - ez * n[1];
+        double my = ez * n[0] - ex * n[2];
+        double mz = ex * n[1] - ey * n[0];
+        double ml = Math.sqrt(mx * mx + my * my + mz * mz);
+        if (ml == 0) {
+            return false;
+        }
+        mx /= ml;
+        my /= ml;
+        mz /= ml;
+        out[0] = mx;
+        out[1] = my;
+        out[2] = mz;
+        out[3] = -(mx * x.x(p, a) + my * x.y(p, a) + mz * x.z(p, a));
+        out[4] = BORDER_WEIGHT * (ex * ex + ey * ey + ez * ez) * partWeight;
+        return true;
     }
 
     /**
@@ -1661,14 +1912,48 @@ public final class MorphAwareSimplifier {
             int a = tri[3 * t + (c + 1) % 3];
             int b = tri[3 * t + (c + 2) % 3];
             int vw = wedges.to[wedges.find(tri[3 * t + c])];
-            for (int p = 0; p < positions.count; p++) {
-                if (turnsOver(positions, p, u, v, a, b, minCross)
-                        || facesAway(positions, normals, mesh.rep, p, vw, a, b)) {
-                    return false;
-                }
+            if (foldsInSomePose(u, v, vw, a, b, mesh.rep, positions, normals, minCross)) {
+                return false;
             }
         }
         return true;
+    }
+
+    /**
+     * Whether triangle (u, a, b) becoming (vw, a, b) turns over or faces away in any pose: in the
+     * neutral, and in each pose that changes anything the checks read of u, v, a or b ({@link
+     * InputNormals#moved}); in every other pose they read the neutral's doubles and floats, so they
+     * find what they found there.
+     */
+    private static boolean foldsInSomePose(
+            int u,
+            int v,
+            int vw,
+            int a,
+            int b,
+            int[] rep,
+            PosePositions positions,
+            InputNormals normals,
+            double minCross) {
+        if (turnsOver(positions, 0, u, v, a, b, minCross)
+                || facesAway(positions, normals, rep, 0, vw, a, b)) {
+            return true;
+        }
+        long[] moved = normals.moved;
+        int words = positions.words;
+        int ou = u * words, ov = v * words, oa = rep[a] * words, ob = rep[b] * words;
+        for (int w = 0; w < words; w++) {
+            long m = moved[ou + w] | moved[ov + w] | moved[oa + w] | moved[ob + w];
+            while (m != 0) {
+                int p = (w << 6) + Long.numberOfTrailingZeros(m);
+                m &= m - 1;
+                if (turnsOver(positions, p, u, v, a, b, minCross)
+                        || facesAway(positions, normals, rep, p, vw, a, b)) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     /**

@@ -2,19 +2,43 @@ package org.mobiface.core.mesh;
 
 /**
  * Each position vertex's error quadric per error pose (Garland-Heckbert), with the neutral area it
- * covers and a cache of its quadric's value at its own position. The simplifier's {@code
- * computePoseQuadrics} fills it; {@link #merge} sums a removed vertex into the kept one; {@link
- * #collapseCost} fills the cache and otherwise only reads. Not thread-safe: one per simplification.
+ * covers, the poses in which it has a quadric of its own, and a cache of its quadric's value at its
+ * own position. The simplifier's {@code computePoseQuadrics} fills it (marks {@link #evaluated},
+ * {@link #addPlane} where it is set, then {@link #keepStill}); {@link #merge} sums a removed vertex
+ * into the kept one; {@link #collapseCost} fills the cache and otherwise only reads. Not
+ * thread-safe: one per simplification.
  *
  * <p>For a plane n·x + d = 0 (|n| = 1) the squared distance of x is x̄ᵀ K x̄ with K = [n nᵀ, n d; n
  * dᵀ, d²], x̄ = (x, 1); K is stored as its 10 distinct coefficients at {@code (vertex * poses +
  * pose) * 10}, a vertex's poses side by side.
+ *
+ * <p>Sparse poses: in a pose that moves none of the corners of a vertex's triangles, its quadric
+ * sums the same planes in the same order as the neutral's before the point quadric, so it is that
+ * sum bit for bit, the {@link #still} quadric, and the vertex is where it is in the neutral. Such a
+ * pose's slot in {@link #quadric} is neither filled nor read: its {@link #evaluated} bit is clear,
+ * and every reader takes the still quadric and the neutral position instead.
  */
 final class PoseQuadrics {
     /** The poses counted in the error: all when morph-aware, the neutral only otherwise. */
     final int poses;
 
     final double[] quadric;
+
+    /**
+     * By position vertex, 10 coefficients: its quadric in a pose where none of its triangles move,
+     * the neutral's planes without the tie-breaking point quadric ({@link #keepStill}).
+     */
+    final double[] still;
+
+    /** Longs per vertex in {@link #evaluated}: one bit per error pose. */
+    final int words;
+
+    /**
+     * By position vertex, {@link #words} longs: bit p is set where pose p's slot of {@link
+     * #quadric} holds the vertex's quadric, always for the neutral (its point quadric); clear where
+     * that quadric is {@link #still} and the vertex's position the neutral's (the slot is unused).
+     */
+    final long[] evaluated;
 
     /** By position vertex, neutral, for error normalisation. */
     final double[] vertexArea;
@@ -27,7 +51,10 @@ final class PoseQuadrics {
 
     PoseQuadrics(int vertexCount, int poses) {
         this.poses = poses;
+        this.words = (poses + 63) >>> 6;
         this.quadric = new double[poses * vertexCount * 10];
+        this.still = new double[vertexCount * 10];
+        this.evaluated = new long[vertexCount * words];
         this.selfCost = new double[poses * vertexCount];
         this.selfCostValid = new boolean[vertexCount];
         this.changed = new int[vertexCount];
@@ -49,54 +76,121 @@ final class PoseQuadrics {
         quadric[q + 9] += w * d * d;
     }
 
+    /** Whether pose p's slot of position vertex r is used ({@link #evaluated}). */
+    boolean evaluates(int r, int p) {
+        return (evaluated[r * words + (p >>> 6)] & (1L << p)) != 0;
+    }
+
+    /**
+     * Once every plane is added and before the neutral's point quadric is: keeps position vertex
+     * r's neutral quadric as its {@link #still} one.
+     */
+    void keepStill(int r) {
+        System.arraycopy(quadric, r * poses * 10, still, r * 10, 10);
+    }
+
     /**
      * (Q_u + Q_v)(x_v) summed over the error poses: the Garland-Heckbert cost of collapsing u into
      * v. Q_v(x_v) depends on v alone and is kept per pose until v's quadric changes ({@link
-     * #merge}).
+     * #merge}). A pose that neither u nor v {@link #evaluated evaluates} adds the still quadrics'
+     * term at v's neutral position, found once per call: the same double that evaluating the pose's
+     * quadrics would give, in the same place of the sum.
      */
     double collapseCost(int u, int v, PosePositions positions) {
         double[] pos = positions.xyz;
         int all = positions.count;
+        int o0 = v * all * 3;
+        double x0 = pos[o0], y0 = pos[o0 + 1], z0 = pos[o0 + 2];
         if (!selfCostValid[v]) {
+            double self = quadricAt(still, v * 10, x0, y0, z0);
             for (int p = 0; p < poses; p++) {
-                int q = (v * poses + p) * 10, o = (v * all + p) * 3;
-                selfCost[v * poses + p] = quadricAt(q, pos[o], pos[o + 1], pos[o + 2]);
+                int o = (v * all + p) * 3;
+                selfCost[v * poses + p] =
+                        evaluates(v, p)
+                                ? quadricAt(
+                                        quadric,
+                                        (v * poses + p) * 10,
+                                        pos[o],
+                                        pos[o + 1],
+                                        pos[o + 2])
+                                : self;
             }
             selfCostValid[v] = true;
         }
         double sum = 0;
-        for (int p = 0; p < poses; p++) {
-            int o = (v * all + p) * 3;
-            double e = 0;
-            e += quadricAt((u * poses + p) * 10, pos[o], pos[o + 1], pos[o + 2]);
-            e += selfCost[v * poses + p];
-            sum += Math.max(e, 0);
+        double stillTerm = 0;
+        boolean stillKnown = false;
+        for (int w = 0; w < words; w++) {
+            long mu = evaluated[u * words + w], m = mu | evaluated[v * words + w];
+            for (int p = w << 6, end = Math.min(poses, p + 64); p < end; p++) {
+                if ((m & (1L << p)) != 0) {
+                    int o = (v * all + p) * 3;
+                    double e = 0;
+                    e +=
+                            (mu & (1L << p)) != 0
+                                    ? quadricAt(
+                                            quadric,
+                                            (u * poses + p) * 10,
+                                            pos[o],
+                                            pos[o + 1],
+                                            pos[o + 2])
+                                    : quadricAt(still, u * 10, pos[o], pos[o + 1], pos[o + 2]);
+                    e += selfCost[v * poses + p];
+                    sum += Math.max(e, 0);
+                } else {
+                    if (!stillKnown) {
+                        double e = 0;
+                        e += quadricAt(still, u * 10, x0, y0, z0);
+                        e += selfCost[v * poses + p];
+                        stillTerm = Math.max(e, 0);
+                        stillKnown = true;
+                    }
+                    sum += stillTerm;
+                }
+            }
         }
         return sum;
     }
 
-    /** The quadric at {@code q} evaluated at (x, y, z). */
-    private double quadricAt(int q, double x, double y, double z) {
-        return quadric[q] * x * x
-                + quadric[q + 1] * y * y
-                + quadric[q + 2] * z * z
+    /** The quadric at {@code q[o]} evaluated at (x, y, z). */
+    private static double quadricAt(double[] q, int o, double x, double y, double z) {
+        return q[o] * x * x
+                + q[o + 1] * y * y
+                + q[o + 2] * z * z
                 + 2
-                        * (quadric[q + 3] * x * y
-                                + quadric[q + 4] * x * z
-                                + quadric[q + 5] * y * z
-                                + quadric[q + 6] * x
-                                + quadric[q + 7] * y
-                                + quadric[q + 8] * z)
-                + quadric[q + 9];
+                        * (q[o + 3] * x * y
+                                + q[o + 4] * x * z
+                                + q[o + 5] * y * z
+                                + q[o + 6] * x
+                                + q[o + 7] * y
+                                + q[o + 8] * z)
+                + q[o + 9];
     }
 
-    /** Sums u's quadrics and area into v's, after collapse number {@code stamp} - 1. */
+    /**
+     * Sums u's quadrics, still quadric and area into v's, after collapse number {@code stamp} - 1.
+     * A pose that either of them evaluates is added with the still quadric standing in for the
+     * other's unused slot (the same doubles the pose's quadric holds); one that neither does stays
+     * unused, and the two still quadrics' sum is what the pose's would be.
+     */
     void merge(int u, int v, int stamp) {
         for (int p = 0; p < poses; p++) {
+            boolean eu = evaluates(u, p), ev = evaluates(v, p);
+            if (!eu && !ev) {
+                continue;
+            }
             int qu = (u * poses + p) * 10, qv = (v * poses + p) * 10;
             for (int k = 0; k < 10; k++) {
-                quadric[qv + k] += quadric[qu + k];
+                quadric[qv + k] =
+                        (ev ? quadric[qv + k] : still[v * 10 + k])
+                                + (eu ? quadric[qu + k] : still[u * 10 + k]);
             }
+        }
+        for (int k = 0; k < 10; k++) {
+            still[v * 10 + k] += still[u * 10 + k];
+        }
+        for (int w = 0; w < words; w++) {
+            evaluated[v * words + w] |= evaluated[u * words + w];
         }
         selfCostValid[v] = false;
         changed[v] = stamp;

@@ -97,10 +97,12 @@ class MorphAwareSimplifierStagesTest {
         s.add(new Object[] {lists, mesh.vertexTriCount.clone(), mesh.liveTriangles});
         s.add(new Object[] {kinds.lock.clone(), kinds.partner.clone()});
         s.add(new Object[] {positions.xyz.clone(), normals.summed.clone(), normals.stored.clone()});
+        s.add(new Object[] {positions.moved.clone(), normals.moved.clone()});
         s.add(
                 new Object[] {
                     quadrics.quadric.clone(), quadrics.vertexArea.clone(), quadrics.changed.clone()
                 });
+        s.add(new Object[] {quadrics.still.clone(), quadrics.evaluated.clone()});
         return s;
     }
 }
