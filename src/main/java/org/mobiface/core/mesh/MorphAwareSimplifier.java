@@ -1115,53 +1115,69 @@ public final class MorphAwareSimplifier {
         // vertices it does not move: only the moved ones are sorted, then merged in, which makes
         // the order a full sort by (key, index) makes. A pair of two unmoved vertices was met in
         // the neutral at the same distance and in the same order, and meeting it again changes
-        // nothing (it is known, or one of the two overflowed, or it is too far): it is skipped.
+        // nothing (it is known, or one of the two overflowed, or it is too far): such pairs are
+        // skipped, the others met in the same order as before.
         int[] neutralOrder = new int[reps];
         double[] neutralKey = new double[reps];
         boolean[] still = new boolean[reps];
         int[] moved = new int[reps];
+        int[] nextMoved = new int[reps];
+        // The pose's positions by list entry, side by side (the sweep reads them in key order).
+        double[] at = new double[reps * 3], neutralAt = new double[reps * 3];
+        for (int k = 0; k < reps; k++) {
+            System.arraycopy(pos, list[k] * poses * 3, neutralAt, k * 3, 3);
+        }
+        System.arraycopy(neutralAt, 0, at, 0, reps * 3);
         for (int p = 0; p < poses; p++) {
+            int m = 0;
             if (p == 0) {
                 for (int k = 0; k < reps; k++) {
-                    int o = list[k] * poses * 3;
-                    key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
+                    int o = k * 3;
+                    key[k] = at[o] + 0.71 * at[o + 1] + 0.37 * at[o + 2];
                     order[k] = k;
                 }
                 sortByKey(order, sortScratch, key, 0, reps);
                 System.arraycopy(order, 0, neutralOrder, 0, reps);
                 System.arraycopy(key, 0, neutralKey, 0, reps);
             } else {
-                int m = 0;
                 for (int k = 0; k < reps; k++) {
                     int v = list[k];
                     still[k] = !positions.moves(v, p);
                     if (still[k]) {
                         key[k] = neutralKey[k];
                     } else {
-                        int o = (v * poses + p) * 3;
-                        key[k] = pos[o] + 0.71 * pos[o + 1] + 0.37 * pos[o + 2];
+                        int o = k * 3;
+                        System.arraycopy(pos, (v * poses + p) * 3, at, o, 3);
+                        key[k] = at[o] + 0.71 * at[o + 1] + 0.37 * at[o + 2];
                         moved[m++] = k;
                     }
                 }
                 sortByKey(moved, sortScratch, key, 0, m);
                 mergeByKey(neutralOrder, still, moved, m, key, order);
             }
+            // After an unmoved vertex only the moved ones count: nextMoved jumps to them.
+            if (p > 0) {
+                int next = reps;
+                for (int a = reps - 1; a >= 0; a--) {
+                    nextMoved[a] = next;
+                    if (!still[order[a]]) {
+                        next = a;
+                    }
+                }
+            }
             double reach = tol * 2.08;
             for (int a = 0; a < reps; a++) {
                 int ia = order[a];
                 int va = list[ia];
                 boolean stillA = p > 0 && still[ia];
-                for (int b = a + 1;
+                for (int b = stillA ? nextMoved[a] : a + 1;
                         b < reps && key[order[b]] - key[ia] <= reach && !overflow[va];
-                        b++) {
-                    if (stillA && still[order[b]]) {
-                        continue;
-                    }
-                    int vb = list[order[b]];
-                    int oa = (va * poses + p) * 3, ob = (vb * poses + p) * 3;
-                    double dx = pos[oa] - pos[ob];
-                    double dy = pos[oa + 1] - pos[ob + 1];
-                    double dz = pos[oa + 2] - pos[ob + 2];
+                        b = stillA ? nextMoved[b] : b + 1) {
+                    int ib = order[b];
+                    int vb = list[ib];
+                    double dx = at[ia * 3] - at[ib * 3];
+                    double dy = at[ia * 3 + 1] - at[ib * 3 + 1];
+                    double dz = at[ia * 3 + 2] - at[ib * 3 + 2];
                     if (dx * dx + dy * dy + dz * dz <= tol2) {
                         if (isKnown(known, recorded, va, vb, cap)) {
                             continue;
@@ -1180,6 +1196,9 @@ public final class MorphAwareSimplifier {
                         pairs[pairCount++] = ((long) lo << 32) | hi;
                     }
                 }
+            }
+            for (int j = 0; j < m; j++) {
+                System.arraycopy(neutralAt, moved[j] * 3, at, moved[j] * 3, 3);
             }
         }
         Arrays.sort(pairs, 0, pairCount);
