@@ -1,5 +1,7 @@
 package org.mobiface.core.mesh;
 
+import java.util.Arrays;
+
 /**
  * Each position vertex's error quadric per error pose (Garland-Heckbert), with the neutral area it
  * covers, the poses in which it has a quadric of its own, and a cache of its quadric's value at its
@@ -47,7 +49,9 @@ final class PoseQuadrics {
     final int[] changed;
 
     private final double[] selfCost; // (vertex * poses + pose): Q_v(x_v), while selfCostValid[v]
+    private final double[] stillSelfCost; // by vertex: its still quadric at its neutral position
     private final boolean[] selfCostValid;
+    private final double[] term; // collapseCost's scratch, by pose
 
     PoseQuadrics(int vertexCount, int poses) {
         this.poses = poses;
@@ -56,7 +60,9 @@ final class PoseQuadrics {
         this.still = new double[vertexCount * 10];
         this.evaluated = new long[vertexCount * words];
         this.selfCost = new double[poses * vertexCount];
+        this.stillSelfCost = new double[vertexCount];
         this.selfCostValid = new boolean[vertexCount];
+        this.term = new double[poses];
         this.changed = new int[vertexCount];
         this.vertexArea = new double[vertexCount];
     }
@@ -94,7 +100,9 @@ final class PoseQuadrics {
      * v. Q_v(x_v) depends on v alone and is kept per pose until v's quadric changes ({@link
      * #merge}). A pose that neither u nor v {@link #evaluated evaluates} adds the still quadrics'
      * term at v's neutral position, found once per call: the same double that evaluating the pose's
-     * quadrics would give, in the same place of the sum.
+     * quadrics would give, in the same place of the sum. The evaluated poses are visited by their
+     * bits and the terms summed afterwards in pose order, so the loop over the poses does not
+     * branch.
      */
     double collapseCost(int u, int v, PosePositions positions) {
         double[] pos = positions.xyz;
@@ -103,51 +111,46 @@ final class PoseQuadrics {
         double x0 = pos[o0], y0 = pos[o0 + 1], z0 = pos[o0 + 2];
         if (!selfCostValid[v]) {
             double self = quadricAt(still, v * 10, x0, y0, z0);
-            for (int p = 0; p < poses; p++) {
-                int o = (v * all + p) * 3;
-                selfCost[v * poses + p] =
-                        evaluates(v, p)
-                                ? quadricAt(
-                                        quadric,
-                                        (v * poses + p) * 10,
-                                        pos[o],
-                                        pos[o + 1],
-                                        pos[o + 2])
-                                : self;
+            stillSelfCost[v] = self;
+            Arrays.fill(selfCost, v * poses, (v + 1) * poses, self);
+            for (int w = 0; w < words; w++) {
+                for (long m = evaluated[v * words + w]; m != 0; m &= m - 1) {
+                    int p = (w << 6) + Long.numberOfTrailingZeros(m);
+                    int o = (v * all + p) * 3;
+                    selfCost[v * poses + p] =
+                            quadricAt(
+                                    quadric, (v * poses + p) * 10, pos[o], pos[o + 1], pos[o + 2]);
+                }
             }
             selfCostValid[v] = true;
         }
-        double sum = 0;
-        double stillTerm = 0;
-        boolean stillKnown = false;
+        // Each pose's term, then their sum in pose order.
+        double e0 = 0;
+        e0 += quadricAt(still, u * 10, x0, y0, z0);
+        e0 += stillSelfCost[v];
+        Arrays.fill(term, Math.max(e0, 0));
         for (int w = 0; w < words; w++) {
-            long mu = evaluated[u * words + w], m = mu | evaluated[v * words + w];
-            for (int p = w << 6, end = Math.min(poses, p + 64); p < end; p++) {
-                if ((m & (1L << p)) != 0) {
-                    int o = (v * all + p) * 3;
-                    double e = 0;
-                    e +=
-                            (mu & (1L << p)) != 0
-                                    ? quadricAt(
-                                            quadric,
-                                            (u * poses + p) * 10,
-                                            pos[o],
-                                            pos[o + 1],
-                                            pos[o + 2])
-                                    : quadricAt(still, u * 10, pos[o], pos[o + 1], pos[o + 2]);
-                    e += selfCost[v * poses + p];
-                    sum += Math.max(e, 0);
-                } else {
-                    if (!stillKnown) {
-                        double e = 0;
-                        e += quadricAt(still, u * 10, x0, y0, z0);
-                        e += selfCost[v * poses + p];
-                        stillTerm = Math.max(e, 0);
-                        stillKnown = true;
-                    }
-                    sum += stillTerm;
-                }
+            long mu = evaluated[u * words + w];
+            for (long m = mu | evaluated[v * words + w]; m != 0; m &= m - 1) {
+                int p = (w << 6) + Long.numberOfTrailingZeros(m);
+                int o = (v * all + p) * 3;
+                double e = 0;
+                e +=
+                        (mu & (1L << p)) != 0
+                                ? quadricAt(
+                                        quadric,
+                                        (u * poses + p) * 10,
+                                        pos[o],
+                                        pos[o + 1],
+                                        pos[o + 2])
+                                : quadricAt(still, u * 10, pos[o], pos[o + 1], pos[o + 2]);
+                e += selfCost[v * poses + p];
+                term[p] = Math.max(e, 0);
             }
+        }
+        double sum = 0;
+        for (int p = 0; p < poses; p++) {
+            sum += term[p];
         }
         return sum;
     }
