@@ -7,7 +7,9 @@ import java.util.Arrays;
  * binary min-heap of the vertices keyed on (cost, u) of their cheapest remaining one. Its top is
  * the minimum over every candidate in (cost, u, v) order, the order a heap of all candidates would
  * pop them in, without the stale entries that heap would keep: re-ranking a vertex replaces its
- * list ({@link #set}). Not thread-safe: one per simplification.
+ * list ({@link #set}). The heap keeps each entry's cost beside it, so sifting compares two doubles
+ * of one array instead of reaching into two vertices' lists. Not thread-safe: one per
+ * simplification.
  */
 final class CollapseQueue {
     private final int[][] to;
@@ -15,6 +17,7 @@ final class CollapseQueue {
     private final int[] count;
     private final int[] head;
     private final int[] heap;
+    private final double[] key; // by heap index: the cost of heap[i]'s cheapest candidate
     private final int[] slot; // index in heap, -1 when absent
     private final int[] stamp; // the collapse count when the list was set
     private int size;
@@ -25,6 +28,7 @@ final class CollapseQueue {
         count = new int[vertices];
         head = new int[vertices];
         heap = new int[vertices];
+        key = new double[vertices];
         slot = new int[vertices];
         Arrays.fill(slot, -1);
         stamp = new int[vertices];
@@ -103,10 +107,10 @@ final class CollapseQueue {
         int i = slot[u];
         if (head[u] >= count[u]) {
             if (i >= 0) {
-                int last = heap[--size];
+                --size;
                 slot[u] = -1;
                 if (i < size) {
-                    put(i, last);
+                    put(i, heap[size], key[size]);
                     siftDown(siftUp(i));
                 }
             }
@@ -114,51 +118,55 @@ final class CollapseQueue {
         }
         if (i < 0) {
             i = size++;
-            put(i, u);
         }
+        put(i, u, cost[u][head[u]]);
         siftDown(siftUp(i));
     }
 
     private int siftUp(int i) {
         int u = heap[i];
+        double ku = key[i];
         while (i > 0) {
             int parent = (i - 1) >>> 1;
-            if (!less(u, heap[parent])) {
+            if (!less(ku, u, key[parent], heap[parent])) {
                 break;
             }
-            put(i, heap[parent]);
+            put(i, heap[parent], key[parent]);
             i = parent;
         }
-        put(i, u);
+        put(i, u, ku);
         return i;
     }
 
-    private void put(int i, int u) {
+    private void put(int i, int u, double k) {
         heap[i] = u;
+        key[i] = k;
         slot[u] = i;
     }
 
     private void siftDown(int i) {
         int u = heap[i];
+        double ku = key[i];
         while (true) {
             int child = 2 * i + 1;
             if (child >= size) {
                 break;
             }
-            if (child + 1 < size && less(heap[child + 1], heap[child])) {
+            if (child + 1 < size
+                    && less(key[child + 1], heap[child + 1], key[child], heap[child])) {
                 child++;
             }
-            if (!less(heap[child], u)) {
+            if (!less(key[child], heap[child], ku, u)) {
                 break;
             }
-            put(i, heap[child]);
+            put(i, heap[child], key[child]);
             i = child;
         }
-        put(i, u);
+        put(i, u, ku);
     }
 
-    private boolean less(int a, int b) {
-        double ca = cost[a][head[a]], cb = cost[b][head[b]];
+    /** (cost, vertex) order: a's entry before b's. */
+    private static boolean less(double ca, int a, double cb, int b) {
         if (ca != cb) {
             return ca < cb;
         }
