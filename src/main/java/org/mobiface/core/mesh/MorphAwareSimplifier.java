@@ -691,10 +691,12 @@ public final class MorphAwareSimplifier {
         float[] p = base.positionsView();
         int nv = base.vertexCount(), poses = 1 + targets.size();
         double[] pos = new double[poses * nv * 3];
-        float[] scratch = p.clone();
+        // Every pose starts as the neutral; each target then writes its listed vertices.
         for (int i = 0; i < nv; i++) {
-            for (int k = 0; k < 3; k++) {
-                pos[i * poses * 3 + k] = p[i * 3 + k];
+            for (int q = 0; q < poses; q++) {
+                for (int k = 0; k < 3; k++) {
+                    pos[(i * poses + q) * 3 + k] = p[i * 3 + k];
+                }
             }
         }
         for (int t = 0; t < targets.size(); t++) {
@@ -703,17 +705,8 @@ public final class MorphAwareSimplifier {
             float[] d = target.positionDeltasView();
             for (int i = 0; i < tv.length; i++) {
                 for (int k = 0; k < 3; k++) {
-                    scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k] + d[i * 3 + k];
-                }
-            }
-            for (int i = 0; i < nv; i++) {
-                for (int k = 0; k < 3; k++) {
-                    pos[(i * poses + t + 1) * 3 + k] = scratch[i * 3 + k];
-                }
-            }
-            for (int i = 0; i < tv.length; i++) {
-                for (int k = 0; k < 3; k++) {
-                    scratch[tv[i] * 3 + k] = p[tv[i] * 3 + k];
+                    float sum = p[tv[i] * 3 + k] + d[i * 3 + k];
+                    pos[(tv[i] * poses + t + 1) * 3 + k] = sum;
                 }
             }
         }
@@ -1026,7 +1019,9 @@ public final class MorphAwareSimplifier {
         float[] storedNormal = new float[poses * nv * 3];
         for (int i = 0; i < nv; i++) {
             for (int p = 0; p < poses; p++) {
-                System.arraycopy(n0, i * 3, storedNormal, (i * poses + p) * 3, 3);
+                for (int k = 0; k < 3; k++) {
+                    storedNormal[(i * poses + p) * 3 + k] = n0[i * 3 + k];
+                }
             }
         }
         for (int t = 0; t < targets.size(); t++) {
@@ -1038,9 +1033,11 @@ public final class MorphAwareSimplifier {
                 }
             }
         }
-        for (int p = 0; p < poses; p++) {
-            for (int i = 0; i < nv; i++) {
-                int o = (i * poses + p) * 3, g = (rep[i] * poses + p) * 3;
+        long[] moved = new long[nv * words];
+        for (int i = 0; i < nv; i++) {
+            int r = rep[i];
+            for (int p = 0; p < poses; p++) {
+                int o = (i * poses + p) * 3, g = (r * poses + p) * 3;
                 double dot = 0;
                 for (int k = 0; k < 3; k++) {
                     dot += storedNormal[o + k] * inputNormal[g + k];
@@ -1049,10 +1046,6 @@ public final class MorphAwareSimplifier {
                     storedNormal[o] = storedNormal[o + 1] = storedNormal[o + 2] = 0;
                 }
             }
-        }
-        long[] moved = new long[nv * words];
-        for (int i = 0; i < nv; i++) {
-            int r = rep[i];
             for (int w = 0; w < words; w++) {
                 moved[r * words + w] |= positions.moved[i * words + w];
             }
@@ -1940,9 +1933,9 @@ public final class MorphAwareSimplifier {
 
     /**
      * Whether triangle (u, a, b) becoming (vw, a, b) turns over or faces away in any pose: in the
-     * neutral, and in each pose that changes anything the checks read of u, v, a or b ({@link
-     * InputNormals#moved}); in every other pose they read the neutral's doubles and floats, so they
-     * find what they found there.
+     * neutral, and in each pose that changes what the check reads ({@link PosePositions#moved} of
+     * u, v, a and b for the turn, {@link InputNormals#moved} of v, a and b for the facing); in
+     * every other pose it reads the neutral's doubles and floats, so it finds what it found there.
      */
     private static boolean foldsInSomePose(
             int u,
@@ -1958,16 +1951,23 @@ public final class MorphAwareSimplifier {
                 || facesAway(positions, normals, rep, 0, vw, a, b)) {
             return true;
         }
-        long[] moved = normals.moved;
+        // The turn reads the positions of u, v, a and b; the facing those of v, a and b and
+        // their normals.
+        long[] moved = positions.moved, changed = normals.moved;
         int words = positions.words;
         int ou = u * words, ov = v * words, oa = rep[a] * words, ob = rep[b] * words;
         for (int w = 0; w < words; w++) {
-            long m = moved[ou + w] | moved[ov + w] | moved[oa + w] | moved[ob + w];
-            while (m != 0) {
+            long turn = moved[ou + w] | moved[ov + w] | moved[oa + w] | moved[ob + w];
+            for (long m = turn; m != 0; m &= m - 1) {
                 int p = (w << 6) + Long.numberOfTrailingZeros(m);
-                m &= m - 1;
-                if (turnsOver(positions, p, u, v, a, b, minCross)
-                        || facesAway(positions, normals, rep, p, vw, a, b)) {
+                if (turnsOver(positions, p, u, v, a, b, minCross)) {
+                    return true;
+                }
+            }
+            long facing = changed[ov + w] | changed[oa + w] | changed[ob + w];
+            for (long m = facing; m != 0; m &= m - 1) {
+                int p = (w << 6) + Long.numberOfTrailingZeros(m);
+                if (facesAway(positions, normals, rep, p, vw, a, b)) {
                     return true;
                 }
             }
