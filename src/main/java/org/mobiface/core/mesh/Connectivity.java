@@ -117,12 +117,20 @@ final class Connectivity {
         int[] list = vertexTris[u];
         for (int k = 0; k < vertexTriCount[u]; k++) {
             int t = list[k];
-            int c = cornerOf(t, u);
-            int self = tri[3 * t + c];
-            int next = tri[3 * t + (c + 1) % 3];
-            int prev = tri[3 * t + (c + 2) % 3];
-            r.add(rep[next], triPart[t], self, next, true);
-            r.add(rep[prev], triPart[t], self, prev, false);
+            // u's corner (the first at u, as cornerOf finds it), then the next and the previous
+            int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+            int ra = rep[a], rb = rep[b], rc = rep[c];
+            int part = triPart[t];
+            if (ra == u) {
+                r.add(rb, part, a, b, true);
+                r.add(rc, part, a, c, false);
+            } else if (rb == u) {
+                r.add(rc, part, b, c, true);
+                r.add(ra, part, b, a, false);
+            } else {
+                r.add(ra, part, c, a, true);
+                r.add(rb, part, c, b, false);
+            }
         }
         r.finish();
     }
