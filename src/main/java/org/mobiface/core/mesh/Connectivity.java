@@ -113,7 +113,7 @@ final class Connectivity {
 
     /** Fills {@code r} with the one-ring of position vertex u from its live triangles. */
     void ring(int u, VertexRing r) {
-        r.size = 0;
+        r.clear();
         int[] list = vertexTris[u];
         for (int k = 0; k < vertexTriCount[u]; k++) {
             int t = list[k];

@@ -4,7 +4,8 @@ import java.util.Arrays;
 
 /**
  * The one-ring of a position vertex: its neighbours and what kind of edge leads to each. Filled by
- * {@link Connectivity#ring}; scratch, overwritten by every fill. Not thread-safe.
+ * {@link Connectivity#ring} ({@link #clear}, {@link #add} per triangle side, {@link #finish});
+ * scratch, overwritten by every fill. Not thread-safe.
  */
 final class VertexRing {
     int size;
@@ -20,7 +21,19 @@ final class VertexRing {
     int opens;
     boolean nonManifold;
 
+    /** Bit v % 64 set for every neighbour v: most vertices not in the ring need no search. */
+    private long present;
+
+    /** Empties the ring for the next fill. */
+    void clear() {
+        size = 0;
+        present = 0;
+    }
+
     int indexOf(int v) {
+        if ((present & (1L << v)) == 0) {
+            return -1;
+        }
         for (int k = 0; k < size; k++) {
             if (vertex[k] == v) {
                 return k;
@@ -44,6 +57,7 @@ final class VertexRing {
                 open = Arrays.copyOf(open, m);
             }
             k = size++;
+            present |= 1L << other;
             vertex[k] = other;
             triangles[k] = 1;
             part[k] = partOf;
