@@ -68,7 +68,7 @@ public final class MorphAwareSimplifier {
     static final long MAX_VERTEX_POSES = 2_000_000L;
 
     /** Weight of a border plane relative to the area weight of a triangle plane (per edge²). */
-    private static final double BORDER_WEIGHT = 4.0;
+    static final double BORDER_WEIGHT = 4.0;
 
     /**
      * Weight of a point quadric at each vertex's own neutral position, relative to its area. It
@@ -76,7 +76,7 @@ public final class MorphAwareSimplifier {
      * well-shaped triangles instead of index order; small enough not to matter where there is
      * curvature.
      */
-    private static final double REGULARIZATION = 1e-3;
+    static final double REGULARIZATION = 1e-3;
 
     /**
      * A collapse may turn a triangle's normal by less than about 80 degrees in any pose: dot of old
