@@ -1,8 +1,8 @@
 package org.mobiface.export;
 
-import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.io.JsonStringEncoder;
 import com.fasterxml.jackson.core.io.SerializedString;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -11,6 +11,7 @@ import java.io.Writer;
 import java.math.BigDecimal;
 import java.math.RoundingMode;
 import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
 import java.util.List;
 import org.mobiface.core.anim.FaceAnimation;
 import org.mobiface.core.anim.Performance;
@@ -89,7 +90,11 @@ public final class TimelineWriter {
     public void writeJson(OutputStream out, String voice) throws IOException {
         Utterance u = performance.utterance();
         int rate = u.sampleRate();
-        try (JsonGenerator g = JSON.createGenerator(out, JsonEncoding.UTF8)) {
+        // Through a Writer: the char-based generator copies raw text (each frame's weights) into
+        // its buffer and the JDK's UTF-8 encoder converts it in bulk, where the byte-based one
+        // encodes raw text char by char (a quarter of the rest of the pipeline). Same bytes.
+        try (JsonGenerator g =
+                JSON.createGenerator(new OutputStreamWriter(out, StandardCharsets.UTF_8))) {
             g.setPrettyPrinter(new LineJsonPrinter());
             g.writeStartObject();
             g.writeNumberField("sampleRate", rate);
@@ -195,10 +200,19 @@ public final class TimelineWriter {
         float[] w = new float[anim.targetCount()];
         float[] mw = binding == null ? w : new float[binding.modelTargetCount()];
         List<String> keys = binding == null ? names : modelTargets;
-        SerializedString[] keyNames = new SerializedString[mw.length];
+        // The weights object goes out as one raw value, the text the generator and LineJsonPrinter
+        // write for an object inside a frame ({"name":0.25,...}: names quoted as JSON strings, no
+        // spaces). A generator call per weight (entry separator, name, value separator, number,
+        // each through the pretty printer) was most of a frame's cost after synthesis.
+        char[][] keyNames = new char[mw.length][];
+        int longest = 2;
         for (int i = 0; i < keyNames.length; i++) {
-            keyNames[i] = new SerializedString(keys.get(i));
+            // {"a":..,"b":..}: each key with the separator before it, the first with the brace.
+            String quoted = new String(JsonStringEncoder.getInstance().quoteAsString(keys.get(i)));
+            keyNames[i] = ((i == 0 ? "{" : ",") + '"' + quoted + "\":").toCharArray();
+            longest += keyNames[i].length;
         }
+        char[] weights = new char[longest + 8 * mw.length];
         double[] openWidth = new double[2];
         int frames = performance.frameCount(fps);
         g.writeArrayFieldStart("frames");
@@ -209,15 +223,33 @@ public final class TimelineWriter {
             g.writeFieldName(TIME);
             number(g, t, 6);
             g.writeFieldName(WEIGHTS);
-            g.writeStartObject();
             if (binding != null) {
                 binding.apply(w, mw);
             }
-            for (int i = 0; i < mw.length; i++) {
-                g.writeFieldName(keyNames[i]);
-                number(g, mw[i], 4);
+            int length = 0;
+            if (mw.length == 0) {
+                weights[length++] = '{';
             }
-            g.writeEndObject();
+            for (int i = 0; i < mw.length; i++) {
+                // Most weights of a frame are 0 (FixedDecimal writes "0" for ±0 too).
+                int n = mw[i] == 0 ? 0 : decimal.format(mw[i], 4);
+                char[] key = keyNames[i];
+                if (weights.length < length + key.length + n + 2) {
+                    weights = Arrays.copyOf(weights, 2 * (length + key.length + n + 2));
+                }
+                System.arraycopy(key, 0, weights, length, key.length);
+                length += key.length;
+                if (n == 0) {
+                    weights[length++] = '0';
+                } else {
+                    char[] digits = decimal.chars();
+                    for (int d = 0; d < n; d++) {
+                        weights[length++] = digits[d];
+                    }
+                }
+            }
+            weights[length++] = '}';
+            g.writeRawValue(weights, 0, length);
             if (mouth != null) {
                 mouth.measure(names, w, openWidth);
                 g.writeFieldName(MOUTH);

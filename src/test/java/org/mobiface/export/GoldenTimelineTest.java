@@ -2,6 +2,7 @@ package org.mobiface.export;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
 import java.io.ByteArrayOutputStream;
@@ -9,10 +10,15 @@ import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.anim.AnimationOptions;
 import org.mobiface.core.anim.Performance;
 import org.mobiface.core.head.DefaultHead;
+import org.mobiface.core.mesh.MorphMesh;
+import org.mobiface.core.mesh.MorphTarget;
+import org.mobiface.core.rig.TargetBinding;
 import org.mobiface.core.script.ScriptParser;
 import org.mobiface.core.speech.ScriptedSynthesizer;
 import org.mobiface.core.viseme.VisemeSets;
@@ -43,17 +49,7 @@ class GoldenTimelineTest {
 
     @Test
     void thePaperSamplesTimelineIsByteForByteTheGolden() throws Exception {
-        ScriptedSynthesizer synth = new ScriptedSynthesizer();
-        synth.allocate();
-        Performance p =
-                Performance.of(
-                        synth.speak(
-                                ScriptParser.parse(
-                                        "paper.xml",
-                                        Files.readAllBytes(Paths.get("examples/paper.xml"))),
-                                null),
-                        VisemeSets.builtin(VisemeSets.DEFAULT),
-                        AnimationOptions.defaults());
+        Performance p = paper();
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         new TimelineWriter(p, 30, new MouthOfModel(DefaultHead.generate()))
                 .writeJson(out, "scripted");
@@ -71,5 +67,58 @@ class GoldenTimelineTest {
         assertEquals(
                 new String(golden, StandardCharsets.UTF_8),
                 new String(out.toByteArray(), StandardCharsets.UTF_8));
+    }
+
+    /**
+     * A frame's weights are written as one raw value (TimelineWriter.writeFrames), so the names are
+     * quoted there, not by the generator: a model's target names that JSON must escape (a quote, a
+     * backslash, a control character) and non-ASCII ones come back exactly, in order, in every
+     * frame, each with a number.
+     */
+    @Test
+    void weightNamesThatJsonMustEscapeComeBackExactly() throws Exception {
+        List<String> names =
+                List.of(
+                        "quote\"d",
+                        "back\\slash",
+                        "bell\u0007",
+                        "Mund auf \u00e9 \ud83d\ude00",
+                        "viseme2");
+        MorphMesh head = DefaultHead.generate();
+        List<MorphTarget> targets = new ArrayList<>();
+        for (String n : names) {
+            targets.add(new MorphTarget(n, new int[0], new float[0], new float[0]));
+        }
+        MorphMesh model = new MorphMesh(head.base(), targets, List.of());
+        Performance p = paper();
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        new TimelineWriter(p, 30, null)
+                .keyedBy(names, new TargetBinding(p.animation().targetNames(), model))
+                .writeJson(out, "scripted");
+        com.fasterxml.jackson.databind.JsonNode frames =
+                new com.fasterxml.jackson.databind.ObjectMapper()
+                        .readTree(out.toByteArray())
+                        .get("frames");
+        assertEquals(p.frameCount(30), frames.size());
+        for (com.fasterxml.jackson.databind.JsonNode f : frames) {
+            List<String> keys = new ArrayList<>();
+            f.get("weights").fieldNames().forEachRemaining(keys::add);
+            assertEquals(names, keys);
+            for (String n : names) {
+                assertTrue(f.get("weights").get(n).isNumber(), n);
+            }
+        }
+    }
+
+    private static Performance paper() throws Exception {
+        ScriptedSynthesizer synth = new ScriptedSynthesizer();
+        synth.allocate();
+        return Performance.of(
+                synth.speak(
+                        ScriptParser.parse(
+                                "paper.xml", Files.readAllBytes(Paths.get("examples/paper.xml"))),
+                        null),
+                VisemeSets.builtin(VisemeSets.DEFAULT),
+                AnimationOptions.defaults());
     }
 }
