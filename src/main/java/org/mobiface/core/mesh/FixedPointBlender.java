@@ -227,45 +227,24 @@ public final class FixedPointBlender {
     private void addWhole(boolean plus, int[] d, int[] out, int bits, int fromRun, int toRun) {
         int sign = plus ? 0 : -1;
         for (int r = fromRun; r < toRun; r++) {
-            int e = runOffset[r] + runLength[r];
-            if (bits == 0) {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] += (d[i] ^ sign) - sign;
-                }
-            } else {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] = (out[i] + ((d[i] ^ sign) - sign)) >> bits;
-                }
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] = (out[i] + ((d[i] ^ sign) - sign)) >> bits;
             }
         }
     }
 
     private void addNarrow(int w, int[] d, int[] out, int bits, int fromRun, int toRun) {
         for (int r = fromRun; r < toRun; r++) {
-            int e = runOffset[r] + runLength[r];
-            if (bits == 0) {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] += ((w * d[i] + 0x8000) >> 16);
-                }
-            } else {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] = (out[i] + ((w * d[i] + 0x8000) >> 16)) >> bits;
-                }
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] = (out[i] + ((w * d[i] + 0x8000) >> 16)) >> bits;
             }
         }
     }
 
     private void addSplit(int m, int[] d, int[] out, int bits, int fromRun, int toRun) {
         for (int r = fromRun; r < toRun; r++) {
-            int e = runOffset[r] + runLength[r];
-            if (bits == 0) {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] += split(m, d[i]);
-                }
-            } else {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] = (out[i] + split(m, d[i])) >> bits;
-                }
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] = (out[i] + split(m, d[i])) >> bits;
             }
         }
     }
@@ -273,15 +252,8 @@ public final class FixedPointBlender {
     /** w·d = (−w)·(−d): {@link #addSplit} for a negative weight −m. */
     private void addSplitNegated(int m, int[] d, int[] out, int bits, int fromRun, int toRun) {
         for (int r = fromRun; r < toRun; r++) {
-            int e = runOffset[r] + runLength[r];
-            if (bits == 0) {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] += split(m, -d[i]);
-                }
-            } else {
-                for (int i = runOffset[r]; i < e; i++) {
-                    out[i] = (out[i] + split(m, -d[i])) >> bits;
-                }
+            for (int i = runOffset[r], e = i + runLength[r]; i < e; i++) {
+                out[i] = (out[i] + split(m, -d[i])) >> bits;
             }
         }
     }
