@@ -6,10 +6,8 @@ import java.io.IOException;
 
 /**
  * Prints JSON with the top-level keys on their own lines and each element of a top-level array on
- * one line of its own: readable, greppable and diffable, yet compact for long frame lists. The
- * separators inside a frame are written as single chars: {@code writeRaw(String)} copies the string
- * into a char buffer and encodes it char by char, and with three calls per weight that was the
- * timeline's largest cost after synthesis. Not thread-safe (one per generator).
+ * one line of its own: readable, greppable and diffable, yet compact for long frame lists. Not
+ * thread-safe (one per generator).
  */
 final class LineJsonPrinter implements PrettyPrinter {
     private int depth;
@@ -34,20 +32,12 @@ final class LineJsonPrinter implements PrettyPrinter {
 
     @Override
     public void writeObjectFieldValueSeparator(JsonGenerator g) throws IOException {
-        if (depth == 1) {
-            g.writeRaw(": ");
-        } else {
-            g.writeRaw(':');
-        }
+        g.writeRaw(depth == 1 ? ": " : ":");
     }
 
     @Override
     public void writeObjectEntrySeparator(JsonGenerator g) throws IOException {
-        if (depth == 1) {
-            g.writeRaw(",\n  ");
-        } else {
-            g.writeRaw(',');
-        }
+        g.writeRaw(depth == 1 ? ",\n  " : ",");
     }
 
     @Override
@@ -77,11 +67,7 @@ final class LineJsonPrinter implements PrettyPrinter {
 
     @Override
     public void writeArrayValueSeparator(JsonGenerator g) throws IOException {
-        if (depth == 2) {
-            g.writeRaw(",\n    ");
-        } else {
-            g.writeRaw(',');
-        }
+        g.writeRaw(depth == 2 ? ",\n    " : ",");
     }
 
     @Override
