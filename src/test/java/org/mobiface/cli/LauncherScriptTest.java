@@ -163,7 +163,7 @@ class LauncherScriptTest {
                 "nor a temporary file");
 
         Run help = launch(Map.of(), "timeline", "--help");
-        assertFalse(help.calls().get(0).contains("-XX:"), help.calls().toString());
+        assertFalse(help.calls().get(0).contains("Archive"), help.calls().toString());
         assertFalse(Files.exists(archive), "a help run makes no archive");
 
         Run first = launch(Map.of(), "timeline", "--text", "Hi.");
@@ -204,7 +204,55 @@ class LauncherScriptTest {
                 "timeline maps its own archive");
 
         Run off = launch(Map.of("MOBIFACE_CDS", "0"), "timeline", "--text", "Hi.");
-        assertFalse(off.calls().get(0).contains("-XX:"), off.calls().toString());
+        assertFalse(off.calls().get(0).contains("Archive"), off.calls().toString());
+        assertFalse(off.calls().get(0).contains("-Xlog:"), off.calls().toString());
+    }
+
+    /**
+     * The commands that are done in a second or two run on C1 alone; those that compute for longer
+     * keep tiered compilation; MOBIFACE_JAVA_OPTS comes after the launcher's flag, so it can give
+     * C2 back.
+     */
+    @Test
+    void shortCommandsRunOnTheClientCompilerAlone() throws Exception {
+        Files.createDirectories(jar().getParent());
+        Files.writeString(jar(), "");
+        Files.setLastModifiedTime(jar(), FileTime.from(Instant.now().plusSeconds(60)));
+        String c1 = " -XX:TieredStopAtLevel=1 ";
+        for (String[] args :
+                new String[][] {
+                    {"timeline", "x.xml"},
+                    {"export", "x.xml", "-o", "x.glb"},
+                    {"model", "info"},
+                    {"model", "mouth"}
+                }) {
+            Run r = launch(Map.of("MOBIFACE_CDS", "0"), args);
+            assertTrue(r.calls().get(0).contains(c1), r.calls().toString());
+        }
+        for (String[] args :
+                new String[][] {
+                    {"simplify", "-t", "300"}, {"rhubarb", "x.wav"}, {"say", "x.xml"},
+                    {"serve", "web"}, {"bench", "pipeline"}, {"model", "convert", "a.glb"}
+                }) {
+            Run r = launch(Map.of("MOBIFACE_CDS", "0"), args);
+            assertTrue(
+                    r.calls().stream().noneMatch(c -> c.contains("TieredStopAtLevel")),
+                    r.calls().toString());
+        }
+        Run back =
+                launch(
+                        Map.of(
+                                "MOBIFACE_CDS",
+                                "0",
+                                "MOBIFACE_JAVA_OPTS",
+                                "-XX:TieredStopAtLevel=4"),
+                        "timeline",
+                        "x.xml");
+        String call = back.calls().get(0);
+        assertTrue(
+                call.indexOf(c1) >= 0
+                        && call.indexOf(c1) < call.indexOf(" -XX:TieredStopAtLevel=4 "),
+                "the user's option comes last and wins: " + call);
     }
 
     @Test
