@@ -32,6 +32,7 @@ public final class LodStartup {
     private LodStartup() {}
 
     public static void main(String[] args) throws IOException {
+        OffscreenRenderer.prepare(); // as the commands that render do: the probe beside the loading
         MorphMesh model = ModelFiles.read(Paths.get(args[0]), new ArrayList<>());
         float[][] frames = readWeights(Paths.get(args[1]));
         int width = Integer.parseInt(args[2]);

@@ -23,6 +23,7 @@ import org.mobiface.core.mpeg4.MouthMetrics;
 import org.mobiface.core.render.Framing;
 import org.mobiface.core.rig.TargetRoles;
 import org.mobiface.emulator.gl.GlApi;
+import org.mobiface.emulator.gl.OffscreenRenderer;
 import org.mobiface.export.ContactSheet;
 import org.mobiface.export.ModelFiles;
 import org.mobiface.export.OutputPaths;
@@ -341,6 +342,7 @@ final class ModelCommand implements Runnable {
             int[] wh = parseSize(cell, "--cell");
             OutputPaths.checkFile(output);
             Framing f = Framing.fromName(framing);
+            OffscreenRenderer.prepare(); // JOGL's probe, while the model is read
             MorphMesh m = model.read();
             ContactSheet.write(m, output, api, wh[0], wh[1], 0.0, f);
             System.err.printf(

@@ -114,6 +114,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         DeviceProfile profile = deviceOptions.profile();
         GlApi api = deviceOptions.glApi(profile);
+        OffscreenRenderer.prepare(); // JOGL's probe, while the model loads and the voice speaks
         List<String> warnings = new ArrayList<>();
         ModelOptions models = deviceOptions.models;
         MorphMesh model = FaceModels.load(models.model, profile, deviceOptions.lod, warnings);

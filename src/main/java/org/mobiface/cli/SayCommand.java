@@ -23,6 +23,7 @@ import org.mobiface.emulator.SpeechPlayer;
 import org.mobiface.emulator.gl.GlApi;
 import org.mobiface.emulator.gl.GlInfo;
 import org.mobiface.emulator.gl.GlUnavailableException;
+import org.mobiface.emulator.gl.OffscreenRenderer;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -115,6 +116,7 @@ final class SayCommand implements Callable<Integer> {
     public Integer call() throws IOException, InterruptedException {
         DeviceProfile profile = deviceOptions.profile();
         GlApi api = deviceOptions.glApi(profile);
+        OffscreenRenderer.prepare(); // JOGL's probe, while the model loads and the voice speaks
         profile =
                 profile.withGl(
                         api == GlApi.ES2 ? DeviceProfile.GlPath.ES2 : DeviceProfile.GlPath.ES1);

@@ -235,8 +235,18 @@ public final class OffscreenRenderer implements AutoCloseable {
         }
     }
 
+    /**
+     * Starts JOGL's one-time probe of the GL profiles (about half a second) on a thread of its own
+     * and returns at once, so that it runs while the caller reads its model, parses its script or
+     * speaks; the first {@code open} then waits for it instead of starting it. Failures surface
+     * from {@code open}, as without it. Nothing happens without a display.
+     */
+    public static void prepare() {
+        GlProbe.startInBackground();
+    }
+
     /** On Linux and the BSDs, JOGL needs an X11 (or XWayland) display to create any context. */
-    private static boolean noDisplay() {
+    static boolean noDisplay() {
         String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
         boolean x11 = os.contains("linux") || os.contains("bsd") || os.contains("sunos");
         String display = System.getenv("DISPLAY");
@@ -254,7 +264,12 @@ public final class OffscreenRenderer implements AutoCloseable {
                 "OpenGL unavailable: no GLES2 or GL2ES2 profile"
                         + " (is there a display? DISPLAY="
                         + System.getenv("DISPLAY")
-                        + "; run under xvfb-run -a)",
+                        + "; run under xvfb-run -a"
+                        + (GlProbe.desktopSkipped()
+                                ? "; desktop GL was not probed, as EGL and GLES are installed:"
+                                        + " -Dmobiface.gl.desktop=true probes it"
+                                : "")
+                        + ")",
                 null);
     }
 

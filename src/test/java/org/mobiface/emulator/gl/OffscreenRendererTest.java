@@ -183,6 +183,8 @@ class OffscreenRendererTest {
         assertTrue(es1.nativeEs(), es1.toString());
         assertFalse(es1.emulatedFixedFunction(), es1.toString());
         assertTrue(es1.version().contains("OpenGL ES-CM 1."), es1.version());
+        // Linux with Mesa's EGL and GLES: JOGL's probe was told to skip desktop GL.
+        assertTrue(GlProbe.desktopSkipped(), "desktop GL was probed");
 
         GlInfo es2 = RENDERERS.get(GlApi.ES2).glInfo();
         assertTrue(es2.profile().startsWith("GLES"), es2.toString());
