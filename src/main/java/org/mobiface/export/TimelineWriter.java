@@ -3,7 +3,6 @@ package org.mobiface.export;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.core.io.JsonStringEncoder;
-import com.fasterxml.jackson.core.io.SerializedString;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.OutputStreamWriter;
@@ -30,11 +29,11 @@ import org.mobiface.core.speech.VoiceSpan;
  */
 public final class TimelineWriter {
     private static final JsonFactory JSON = new JsonFactory();
-    private static final SerializedString TIME = new SerializedString("time");
-    private static final SerializedString WEIGHTS = new SerializedString("weights");
-    private static final SerializedString MOUTH = new SerializedString("mouth");
-    private static final SerializedString OPEN = new SerializedString("open");
-    private static final SerializedString WIDTH = new SerializedString("width");
+    // A frame's text around its numbers (see writeFrames).
+    private static final char[] FRAME_START = "{\"time\":".toCharArray();
+    private static final char[] WEIGHTS_KEY = ",\"weights\":".toCharArray();
+    private static final char[] MOUTH_OPEN = ",\"mouth\":{\"open\":".toCharArray();
+    private static final char[] MOUTH_WIDTH = ",\"width\":".toCharArray();
 
     private final FixedDecimal decimal = new FixedDecimal();
 
@@ -108,32 +107,9 @@ public final class TimelineWriter {
             writeVoices(g, u, voice);
             g.writeNumberField("frameCount", performance.frameCount(fps));
 
-            g.writeArrayFieldStart("words");
-            for (TimedLabel w : u.words()) {
-                g.writeStartObject();
-                g.writeStringField("word", w.label());
-                writeInterval(g, w, rate);
-                g.writeEndObject();
-            }
-            g.writeEndArray();
-
-            g.writeArrayFieldStart("phonemes");
-            for (TimedLabel p : u.phones()) {
-                g.writeStartObject();
-                g.writeStringField("phone", p.label());
-                writeInterval(g, p, rate);
-                g.writeEndObject();
-            }
-            g.writeEndArray();
-
-            g.writeArrayFieldStart("visemes");
-            for (TimedLabel v : performance.visemeCues()) {
-                g.writeStartObject();
-                g.writeStringField("viseme", v.label());
-                writeInterval(g, v, rate);
-                g.writeEndObject();
-            }
-            g.writeEndArray();
+            writeLabels(g, "words", "word", u.words(), rate);
+            writeLabels(g, "phonemes", "phone", u.phones(), rate);
+            writeLabels(g, "visemes", "viseme", performance.visemeCues(), rate);
 
             g.writeArrayFieldStart("expressions");
             for (EmotionSpan e : u.expressions()) {
@@ -200,70 +176,86 @@ public final class TimelineWriter {
         float[] w = new float[anim.targetCount()];
         float[] mw = binding == null ? w : new float[binding.modelTargetCount()];
         List<String> keys = binding == null ? names : modelTargets;
-        // The weights object goes out as one raw value, the text the generator and LineJsonPrinter
-        // write for an object inside a frame ({"name":0.25,...}: names quoted as JSON strings, no
-        // spaces). A generator call per weight (entry separator, name, value separator, number,
-        // each through the pretty printer) was most of a frame's cost after synthesis.
+        // Each frame goes out as one raw value, the text the generator and LineJsonPrinter wrote
+        // for an object inside the frames array ({"time":..,"weights":{"name":0.25,..},"mouth":
+        // {"open":..,"width":..}}: names quoted as JSON strings, no spaces); the generator still
+        // writes the array's separators and indentation around it. A generator call per weight
+        // (entry separator, name, value separator, number, each through the pretty printer) was
+        // most of a frame's cost after synthesis, and a dozen per frame for the rest of it were
+        // another 15 % of the frames' time.
         char[][] keyNames = new char[mw.length][];
-        int capacity = 2;
+        int capacity = 96; // the time, the braces and the mouth
         for (int i = 0; i < keyNames.length; i++) {
             // {"a":..,"b":..}: each key with the separator before it, the first with the brace.
             String quoted = new String(JsonStringEncoder.getInstance().quoteAsString(keys.get(i)));
             keyNames[i] = ((i == 0 ? "{" : ",") + '"' + quoted + "\":").toCharArray();
-            capacity += keyNames[i].length;
+            capacity += keyNames[i].length + 8;
         }
-        char[] weights = new char[capacity + 8 * mw.length];
+        Text frame = new Text(capacity);
         double[] openWidth = new double[2];
         int frames = performance.frameCount(fps);
         g.writeArrayFieldStart("frames");
         for (int k = 0; k < frames; k++) {
             double t = Performance.frameTime(k, fps);
             anim.evaluate(t, w);
-            g.writeStartObject();
-            g.writeFieldName(TIME);
-            number(g, t, 6);
-            g.writeFieldName(WEIGHTS);
             if (binding != null) {
                 binding.apply(w, mw);
             }
-            int length = 0;
+            frame.length = 0;
+            frame.add(FRAME_START, FRAME_START.length);
+            frame.add(decimal.chars(), decimal.format(t, 6));
+            frame.add(WEIGHTS_KEY, WEIGHTS_KEY.length);
             if (mw.length == 0) {
-                weights[length++] = '{';
+                frame.add('{');
             }
             for (int i = 0; i < mw.length; i++) {
+                frame.add(keyNames[i], keyNames[i].length);
                 // Most weights of a frame are 0, written here as FixedDecimal writes ±0: going
                 // through it for them, even with the zero test inside, made the frames 15 % slower.
-                int n = mw[i] == 0 ? 0 : decimal.format(mw[i], 4);
-                char[] key = keyNames[i];
-                if (weights.length < length + key.length + n + 2) {
-                    weights = Arrays.copyOf(weights, 2 * (length + key.length + n + 2));
-                }
-                System.arraycopy(key, 0, weights, length, key.length);
-                length += key.length;
-                if (n == 0) {
-                    weights[length++] = '0';
+                if (mw[i] == 0) {
+                    frame.add('0');
                 } else {
-                    char[] digits = decimal.chars();
-                    for (int d = 0; d < n; d++) {
-                        weights[length++] = digits[d];
-                    }
+                    frame.add(decimal.chars(), decimal.format(mw[i], 4));
                 }
             }
-            weights[length++] = '}';
-            g.writeRawValue(weights, 0, length);
+            frame.add('}');
             if (mouth != null) {
                 mouth.measure(names, w, openWidth);
-                g.writeFieldName(MOUTH);
-                g.writeStartObject();
-                g.writeFieldName(OPEN);
-                number(g, openWidth[0], 4);
-                g.writeFieldName(WIDTH);
-                number(g, openWidth[1], 4);
-                g.writeEndObject();
+                frame.add(MOUTH_OPEN, MOUTH_OPEN.length);
+                frame.add(decimal.chars(), decimal.format(openWidth[0], 4));
+                frame.add(MOUTH_WIDTH, MOUTH_WIDTH.length);
+                frame.add(decimal.chars(), decimal.format(openWidth[1], 4));
+                frame.add('}');
             }
-            g.writeEndObject();
+            frame.add('}');
+            g.writeRawValue(frame.chars, 0, frame.length);
         }
         g.writeEndArray();
+    }
+
+    /** A growing char buffer for one frame's text. */
+    private static final class Text {
+        char[] chars;
+        int length;
+
+        Text(int capacity) {
+            chars = new char[capacity];
+        }
+
+        void add(char c) {
+            if (length == chars.length) {
+                chars = Arrays.copyOf(chars, 2 * length);
+            }
+            chars[length++] = c;
+        }
+
+        void add(char[] text, int count) {
+            if (length + count > chars.length) {
+                chars = Arrays.copyOf(chars, 2 * (length + count));
+            }
+            System.arraycopy(text, 0, chars, length, count);
+            length += count;
+        }
     }
 
     /**
@@ -289,6 +281,30 @@ public final class TimelineWriter {
                             + "\n");
         }
         w.flush();
+    }
+
+    /** {@code "array": [{"key": label, "start": .., "end": ..}, ..]}. */
+    private void writeLabels(
+            JsonGenerator g, String array, String key, List<TimedLabel> labels, int rate)
+            throws IOException {
+        g.writeArrayFieldStart(array);
+        for (int i = 0; i < labels.size(); i++) {
+            writeLabel(g, key, labels.get(i), rate);
+        }
+        g.writeEndArray();
+    }
+
+    /**
+     * One element of {@link #writeLabels}: a method of its own, as a loop run once per timeline
+     * stays in HotSpot's interpreter for about a hundred timelines, a method called per element is
+     * compiled within the first.
+     */
+    private void writeLabel(JsonGenerator g, String key, TimedLabel t, int rate)
+            throws IOException {
+        g.writeStartObject();
+        g.writeStringField(key, t.label());
+        writeInterval(g, t, rate);
+        g.writeEndObject();
     }
 
     private void writeInterval(JsonGenerator g, TimedLabel t, int rate) throws IOException {

@@ -72,19 +72,7 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
         influenceLo = new int[n];
         influenceHi = new int[n];
         for (int i = 0; i < n; i++) {
-            PhoneClass c = segments.phoneClass[i];
-            double centre = segments.centre(i);
-            double half =
-                    Math.max(0, 0.5 * (segments.end[i] - segments.start[i]) - CORE_MARGIN_SECONDS);
-            coreLo[i] = centre - half;
-            coreHi[i] = centre + half;
-            alpha[i] = c.dominance;
-            rateBefore[i] = c.anticipationRate;
-            rateAfter[i] = c.carryOverRate;
-            floorBefore[i] = StrictMath.exp(-c.anticipationRate * WINDOW_SECONDS);
-            floorAfter[i] = StrictMath.exp(-c.carryOverRate * WINDOW_SECONDS);
-            scaleBefore[i] = c.dominance / (1 - floorBefore[i]);
-            scaleAfter[i] = c.dominance / (1 - floorAfter[i]);
+            dominanceOf(i);
         }
         gates = new ContactGates(segments);
         // A segment's dominance lies within [start − W, end + W]; both bounds increase with the
@@ -92,15 +80,48 @@ final class CoarticulatedVisemeTrack implements VisemeTrack {
         int lo = 0;
         int hi = 0;
         for (int i = 0; i < n; i++) {
-            while (segments.end[lo] + WINDOW_SECONDS <= segments.start[i]) {
-                lo++;
-            }
-            while (hi + 1 < n && segments.start[hi + 1] - WINDOW_SECONDS < segments.end[i]) {
-                hi++;
-            }
+            lo = firstReaching(segments, lo, i);
+            hi = lastReaching(segments, hi, i);
             influenceLo[i] = lo;
             influenceHi[i] = Math.max(hi, i);
         }
+    }
+
+    /**
+     * Segment i's dominance parameters. The per-segment work is in methods of their own: a loop run
+     * once per utterance stays in the interpreter for about a hundred utterances (see
+     * VisemeSegments), a method called per segment is compiled within the first one or two.
+     */
+    private void dominanceOf(int i) {
+        PhoneClass c = seg.phoneClass[i];
+        double centre = seg.centre(i);
+        double half = Math.max(0, 0.5 * (seg.end[i] - seg.start[i]) - CORE_MARGIN_SECONDS);
+        coreLo[i] = centre - half;
+        coreHi[i] = centre + half;
+        alpha[i] = c.dominance;
+        rateBefore[i] = c.anticipationRate;
+        rateAfter[i] = c.carryOverRate;
+        floorBefore[i] = StrictMath.exp(-c.anticipationRate * WINDOW_SECONDS);
+        floorAfter[i] = StrictMath.exp(-c.carryOverRate * WINDOW_SECONDS);
+        scaleBefore[i] = c.dominance / (1 - floorBefore[i]);
+        scaleAfter[i] = c.dominance / (1 - floorAfter[i]);
+    }
+
+    /** From {@code lo} on, the first segment whose window reaches segment i. */
+    private static int firstReaching(VisemeSegments segments, int lo, int i) {
+        while (segments.end[lo] + WINDOW_SECONDS <= segments.start[i]) {
+            lo++;
+        }
+        return lo;
+    }
+
+    /** From {@code hi} on, the last segment whose window reaches back into segment i. */
+    private static int lastReaching(VisemeSegments segments, int hi, int i) {
+        int n = segments.count;
+        while (hi + 1 < n && segments.start[hi + 1] - WINDOW_SECONDS < segments.end[i]) {
+            hi++;
+        }
+        return hi;
     }
 
     @Override

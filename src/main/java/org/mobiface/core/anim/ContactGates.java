@@ -44,28 +44,38 @@ final class ContactGates {
         rampOut = new double[n];
         crossNext = new double[n];
         for (int i = 0; i < n; i++) {
-            PhoneClass c = segments.phoneClass[i];
-            if (!c.guaranteesContact()) {
-                continue;
-            }
-            double centre = segments.centre(i);
-            double hold = 0.5 * c.contactShare * (segments.end[i] - segments.start[i]);
-            double prevCentre = i > 0 ? segments.centre(i - 1) : Double.NEGATIVE_INFINITY;
-            double nextCentre = i + 1 < n ? segments.centre(i + 1) : Double.POSITIVE_INFINITY;
-            contact[i] = true;
-            holdLo[i] = centre - hold;
-            holdHi[i] = centre + hold;
-            rampIn[i] = Math.min(c.contactRampSeconds, holdLo[i] - prevCentre);
-            rampOut[i] = Math.min(c.contactRampSeconds, nextCentre - holdHi[i]);
-            if (i > 0 && contact[i - 1] && segments.target[i - 1] != segments.target[i]) {
-                crossNext[i - 1] =
-                        Math.min(
-                                HANDOVER_SECONDS,
-                                0.25
-                                        * Math.min(
-                                                segments.end[i - 1] - segments.start[i - 1],
-                                                segments.end[i] - segments.start[i]));
-            }
+            gate(i);
+        }
+    }
+
+    /**
+     * Segment i's gate, if it is a contact phone: a method of its own, as a loop run once per
+     * utterance stays in the interpreter for about a hundred utterances (see VisemeSegments).
+     */
+    private void gate(int i) {
+        VisemeSegments segments = seg;
+        PhoneClass c = segments.phoneClass[i];
+        if (!c.guaranteesContact()) {
+            return;
+        }
+        int n = segments.count;
+        double centre = segments.centre(i);
+        double hold = 0.5 * c.contactShare * (segments.end[i] - segments.start[i]);
+        double prevCentre = i > 0 ? segments.centre(i - 1) : Double.NEGATIVE_INFINITY;
+        double nextCentre = i + 1 < n ? segments.centre(i + 1) : Double.POSITIVE_INFINITY;
+        contact[i] = true;
+        holdLo[i] = centre - hold;
+        holdHi[i] = centre + hold;
+        rampIn[i] = Math.min(c.contactRampSeconds, holdLo[i] - prevCentre);
+        rampOut[i] = Math.min(c.contactRampSeconds, nextCentre - holdHi[i]);
+        if (i > 0 && contact[i - 1] && segments.target[i - 1] != segments.target[i]) {
+            crossNext[i - 1] =
+                    Math.min(
+                            HANDOVER_SECONDS,
+                            0.25
+                                    * Math.min(
+                                            segments.end[i - 1] - segments.start[i - 1],
+                                            segments.end[i] - segments.start[i]));
         }
     }
 

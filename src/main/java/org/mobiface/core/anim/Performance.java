@@ -45,8 +45,8 @@ public final class Performance {
     public static Performance of(Utterance utterance, VisemeSet set, AnimationOptions options) {
         List<TimedLabel> keyframes = PhonemeToViseme.keyframes(utterance, set);
         List<TimedLabel> targetKeys = new ArrayList<>(keyframes.size());
-        for (TimedLabel k : keyframes) {
-            targetKeys.add(new TimedLabel(set.targetName(k.label()), k.start(), k.end()));
+        for (int i = 0; i < keyframes.size(); i++) {
+            targetKeys.add(targetKey(set, keyframes.get(i)));
         }
         List<String> targets = new ArrayList<>();
         for (String v : set.visemes()) {
@@ -65,8 +65,16 @@ public final class Performance {
                 set,
                 opts,
                 Collections.unmodifiableList(keyframes),
-                Collections.unmodifiableList(PhonemeToViseme.cues(utterance, set)),
+                PhonemeToViseme.cues(utterance.phones(), keyframes),
                 animation);
+    }
+
+    /**
+     * A keyframe relabelled with its viseme's target: a method of its own, as a loop run once per
+     * utterance stays in the interpreter for about a hundred utterances (see VisemeSegments).
+     */
+    private static TimedLabel targetKey(VisemeSet set, TimedLabel k) {
+        return new TimedLabel(set.targetName(k.label()), k.start(), k.end());
     }
 
     public Utterance utterance() {

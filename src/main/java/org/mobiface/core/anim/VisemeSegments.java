@@ -62,14 +62,38 @@ final class VisemeSegments {
             throw new IllegalArgumentException(
                     visemeKeys.size() + " viseme keys for " + phones.size() + " phones");
         }
-        double rate = u.sampleRate();
-        double duration = u.durationSeconds();
-        VisemeSegments b = new VisemeSegments(2 * phones.size() + 1);
-        int n = 0;
-        double cursor = 0;
+        Builder b = new Builder(u, targetIndex, silenceTarget, 2 * phones.size() + 1);
         for (int i = 0; i < phones.size(); i++) {
-            TimedLabel phone = phones.get(i);
-            TimedLabel key = visemeKeys.get(i);
+            b.phone(i, phones.get(i), visemeKeys.get(i));
+        }
+        return b.build();
+    }
+
+    /**
+     * The segments as they are added. Each phone's work is a method of its own: a loop that runs
+     * once per utterance is compiled by HotSpot only after about a hundred utterances (its
+     * thresholds count calls, and back edges only by the tens of thousands), so for the first
+     * hundred lines of a session its body ran in the interpreter, the slowest part of building a
+     * performance; a method called for every phone is compiled within the first utterance or two.
+     */
+    private static final class Builder {
+        private final Utterance u;
+        private final Map<String, Integer> targetIndex;
+        private final String silenceTarget;
+        private final double rate;
+        private final VisemeSegments b;
+        private int n;
+        private double cursor;
+
+        Builder(Utterance u, Map<String, Integer> targetIndex, String silenceTarget, int capacity) {
+            this.u = u;
+            this.targetIndex = targetIndex;
+            this.silenceTarget = silenceTarget;
+            this.rate = u.sampleRate();
+            this.b = new VisemeSegments(capacity);
+        }
+
+        void phone(int i, TimedLabel phone, TimedLabel key) {
             if (key.start() != phone.start() || key.end() != phone.end()) {
                 throw new IllegalArgumentException(
                         "viseme key " + i + " " + key + " does not cover phone " + phone);
@@ -94,26 +118,30 @@ final class VisemeSegments {
             double s = Math.max(phone.start() / rate, cursor);
             double e = phone.end() / rate;
             if (e <= s) {
-                continue;
+                return;
             }
             if (s > cursor) {
-                n = put(b, n, cursor, s, REST, PhoneClass.SILENCE);
+                put(cursor, s, REST, PhoneClass.SILENCE);
             }
-            n = put(b, n, s, e, target, PhoneClass.of(phone.label(), u.alphabetAt(phone.start())));
+            put(s, e, target, PhoneClass.of(phone.label(), u.alphabetAt(phone.start())));
             cursor = e;
         }
-        if (n > 0 && duration > cursor) {
-            n = put(b, n, cursor, duration, REST, PhoneClass.SILENCE);
-        }
-        return new VisemeSegments(b, n);
-    }
 
-    private static int put(VisemeSegments b, int n, double s, double e, int target, PhoneClass c) {
-        b.start[n] = s;
-        b.end[n] = e;
-        b.target[n] = target;
-        b.phoneClass[n] = c;
-        return n + 1;
+        VisemeSegments build() {
+            double duration = u.durationSeconds();
+            if (n > 0 && duration > cursor) {
+                put(cursor, duration, REST, PhoneClass.SILENCE);
+            }
+            return new VisemeSegments(b, n);
+        }
+
+        private void put(double s, double e, int target, PhoneClass c) {
+            b.start[n] = s;
+            b.end[n] = e;
+            b.target[n] = target;
+            b.phoneClass[n] = c;
+            n++;
+        }
     }
 
     /**

@@ -37,10 +37,20 @@ public final class PhonemeToViseme {
     private static List<TimedLabel> keyframes(
             List<TimedLabel> phones, VisemeSet set, Utterance alphabets) {
         List<TimedLabel> out = new ArrayList<>(phones.size());
-        for (TimedLabel phone : phones) {
-            out.add(new TimedLabel(viseme(set, phone, alphabets), phone.start(), phone.end()));
+        for (int i = 0; i < phones.size(); i++) {
+            out.add(keyframe(set, phones.get(i), alphabets));
         }
         return Collections.unmodifiableList(out);
+    }
+
+    /**
+     * One phone's keyframe. Per-phone work lives in methods of its own here (and in {@link Cues}):
+     * HotSpot compiles a loop that runs once per utterance only after about a hundred utterances,
+     * so its body ran in the interpreter for the first hundred lines of a session; a method called
+     * for every phone is compiled within the first utterance or two.
+     */
+    private static TimedLabel keyframe(VisemeSet set, TimedLabel phone, Utterance alphabets) {
+        return new TimedLabel(viseme(set, phone, alphabets), phone.start(), phone.end());
     }
 
     private static String viseme(VisemeSet set, TimedLabel phone, Utterance alphabets) {
@@ -69,14 +79,42 @@ public final class PhonemeToViseme {
 
     private static List<TimedLabel> cues(
             List<TimedLabel> phones, VisemeSet set, Utterance alphabets) {
-        List<TimedLabel> out = new ArrayList<>();
-        String viseme = null;
-        long start = 0;
-        long end = 0;
-        long previousEnd = 0;
+        Cues cues = new Cues();
         for (int i = 0; i < phones.size(); i++) {
             TimedLabel phone = phones.get(i);
-            String v = viseme(set, phone, alphabets);
+            cues.add(i, phone, viseme(set, phone, alphabets));
+        }
+        return cues.list();
+    }
+
+    /**
+     * The cues of phones whose {@link #keyframes} were made already: the same as {@link
+     * #cues(Utterance, VisemeSet)}, without looking each phone's viseme up a second time.
+     *
+     * @param keyframes one per phone, as {@code keyframes} made them
+     * @throws IllegalArgumentException as {@code cues} does, or if the lists differ in length
+     */
+    public static List<TimedLabel> cues(List<TimedLabel> phones, List<TimedLabel> keyframes) {
+        if (phones.size() != keyframes.size()) {
+            throw new IllegalArgumentException(
+                    keyframes.size() + " keyframes for " + phones.size() + " phones");
+        }
+        Cues cues = new Cues();
+        for (int i = 0; i < phones.size(); i++) {
+            cues.add(i, phones.get(i), keyframes.get(i).label());
+        }
+        return cues.list();
+    }
+
+    /** The cue list as phones are added in order (see {@link #cues(List, VisemeSet)}). */
+    private static final class Cues {
+        private final List<TimedLabel> out = new ArrayList<>();
+        private String viseme;
+        private long start;
+        private long end;
+        private long previousEnd;
+
+        void add(int i, TimedLabel phone, String v) {
             if (phone.start() < previousEnd) {
                 throw new IllegalArgumentException(
                         "phone "
@@ -89,11 +127,11 @@ public final class PhonemeToViseme {
             }
             previousEnd = phone.end();
             if (phone.length() == 0) {
-                continue;
+                return;
             }
             if (viseme != null && v.equals(viseme) && phone.start() == end) {
                 end = phone.end();
-                continue;
+                return;
             }
             if (viseme != null) {
                 out.add(new TimedLabel(viseme, start, end));
@@ -102,9 +140,12 @@ public final class PhonemeToViseme {
             start = phone.start();
             end = phone.end();
         }
-        if (viseme != null) {
-            out.add(new TimedLabel(viseme, start, end));
+
+        List<TimedLabel> list() {
+            if (viseme != null) {
+                out.add(new TimedLabel(viseme, start, end));
+            }
+            return Collections.unmodifiableList(out);
         }
-        return Collections.unmodifiableList(out);
     }
 }

@@ -2,6 +2,7 @@ package org.mobiface.core.viseme;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -84,6 +85,36 @@ class PhonemeToVisemeTest {
                         new TimedLabel("viseme3", 0, 100), new TimedLabel("viseme3", 200, 400)),
                 PhonemeToViseme.cues(phones, facegen));
         assertEquals(4, PhonemeToViseme.keyframes(phones, facegen).size());
+    }
+
+    @Test
+    void cuesOfKeyframesAreTheCuesOfThePhones() {
+        List<TimedLabel> phones =
+                Arrays.asList(
+                        new TimedLabel("m", 0, 100),
+                        new TimedLabel("b", 200, 300),
+                        new TimedLabel("k", 300, 300),
+                        new TimedLabel("p", 300, 400),
+                        new TimedLabel("aa", 400, 520));
+        List<TimedLabel> keys = PhonemeToViseme.keyframes(phones, facegen);
+        assertEquals(PhonemeToViseme.cues(phones, facegen), PhonemeToViseme.cues(phones, keys));
+        assertEquals(
+                PhonemeToViseme.cues(computer(), facegen),
+                PhonemeToViseme.cues(computer(), PhonemeToViseme.keyframes(computer(), facegen)));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> PhonemeToViseme.cues(phones, keys.subList(0, 2)),
+                "one keyframe per phone");
+        List<TimedLabel> overlapping =
+                Arrays.asList(new TimedLabel("m", 0, 100), new TimedLabel("aa", 50, 150));
+        IllegalArgumentException e =
+                assertThrows(
+                        IllegalArgumentException.class,
+                        () ->
+                                PhonemeToViseme.cues(
+                                        overlapping,
+                                        PhonemeToViseme.keyframes(overlapping, facegen)));
+        assertTrue(e.getMessage().contains("phone 1 aa"), e.getMessage());
     }
 
     @Test
