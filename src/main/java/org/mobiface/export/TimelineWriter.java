@@ -184,11 +184,15 @@ public final class TimelineWriter {
         // most of a frame's cost after synthesis, and a dozen per frame for the rest of it were
         // another 15 % of the frames' time.
         char[][] keyNames = new char[mw.length][];
+        char[][] keyZeros = new char[mw.length][];
         int capacity = 96; // the time, the braces and the mouth
         for (int i = 0; i < keyNames.length; i++) {
-            // {"a":..,"b":..}: each key with the separator before it, the first with the brace.
+            // {"a":..,"b":..}: each key with the separator before it, the first with the brace;
+            // and the same with the weight 0 after it, what most weights of a frame are.
             String quoted = new String(JsonStringEncoder.getInstance().quoteAsString(keys.get(i)));
-            keyNames[i] = ((i == 0 ? "{" : ",") + '"' + quoted + "\":").toCharArray();
+            String key = (i == 0 ? "{" : ",") + '"' + quoted + "\":";
+            keyNames[i] = key.toCharArray();
+            keyZeros[i] = (key + '0').toCharArray();
             capacity += keyNames[i].length + 8;
         }
         Text frame = new Text(capacity);
@@ -209,12 +213,12 @@ public final class TimelineWriter {
                 frame.add('{');
             }
             for (int i = 0; i < mw.length; i++) {
-                frame.add(keyNames[i], keyNames[i].length);
                 // Most weights of a frame are 0, written here as FixedDecimal writes ±0: going
                 // through it for them, even with the zero test inside, made the frames 15 % slower.
                 if (mw[i] == 0) {
-                    frame.add('0');
+                    frame.add(keyZeros[i], keyZeros[i].length);
                 } else {
+                    frame.add(keyNames[i], keyNames[i].length);
                     frame.add(decimal.chars(), decimal.format(mw[i], 4));
                 }
             }
