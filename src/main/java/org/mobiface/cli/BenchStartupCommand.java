@@ -58,16 +58,28 @@ final class BenchStartupCommand implements Callable<Integer> {
             throw InvalidInputException.inField("command line", "--runs", "expected 1 to 100");
         }
         Path sample = script != null ? script : Main.home().resolve("examples/paper.xml");
+        if (!Files.isRegularFile(sample)) {
+            throw InvalidInputException.inField(
+                    "command line", "--script", "no such file: " + sample);
+        }
         Script parsed = ScriptParser.parse(sample.toString(), Files.readAllBytes(sample));
         List<Path> runs0 =
                 launchers != null ? launchers : Arrays.asList(Main.home().resolve("mobiface"));
         String java = Paths.get(System.getProperty("java.home"), "bin", "java").toString();
-        String jar = Main.home().resolve("target/mobiface.jar").toString();
+        // The class path this JVM runs on: the jar under the launcher, the build folders in tests.
+        String jar = System.getProperty("java.class.path");
         String s = sample.toAbsolutePath().toString();
         List<String> names = new ArrayList<>();
         List<List<String>> commands = new ArrayList<>();
         names.add("FreeTTS cold start (allocate kevin16, speak), the baseline");
         commands.add(StartupMeasure.freettsColdStart(java, jar, parsed.spokenText()));
+        // The launcher runs timeline on C1 alone; the same flag on the baseline shows what of the
+        // gain is the flag's, so the ratio can be read against either.
+        names.add("FreeTTS cold start on C1 alone (-XX:TieredStopAtLevel=1, the launcher's flag)");
+        List<String> c1 =
+                new ArrayList<>(StartupMeasure.freettsColdStart(java, jar, parsed.spokenText()));
+        c1.add(1, "-XX:TieredStopAtLevel=1");
+        commands.add(c1);
         for (Path run : runs0) {
             if (!Files.isExecutable(run)) {
                 throw InvalidInputException.inField(run.toString(), "--launcher", "not executable");

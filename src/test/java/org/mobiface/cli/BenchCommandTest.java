@@ -53,6 +53,50 @@ class BenchCommandTest {
     }
 
     /**
+     * {@code bench startup} with a stand-in launcher: a row for the FreeTTS baseline, one for the
+     * same on C1 alone, and the launcher's JSON and TSV rows, each with a positive time and its
+     * ratio to the first row.
+     */
+    @Test
+    void benchStartupPrintsTheBaselinesAndEachLaunchersRows(@TempDir Path work) throws Exception {
+        Path launcher = work.resolve("fake-mobiface");
+        Files.writeString(launcher, "#!/bin/sh\nsleep 0.2\n");
+        Files.setPosixFilePermissions(
+                launcher, java.nio.file.attribute.PosixFilePermissions.fromString("rwxr-xr-x"));
+        CliProcess p =
+                CliProcess.run(
+                        work,
+                        "bench",
+                        "startup",
+                        "--runs",
+                        "1",
+                        "--launcher",
+                        launcher.toString(),
+                        "--script",
+                        Path.of("examples", "paper.xml").toAbsolutePath().toString());
+        assertEquals(0, p.exitCode, p.stderr);
+        List<String> rows =
+                Arrays.stream(p.out().split("\n")).filter(l -> l.startsWith("| ")).toList();
+        assertEquals(5, rows.size(), p.out());
+        assertTrue(rows.get(1).startsWith("| FreeTTS cold start (allocate"), rows.get(1));
+        assertTrue(rows.get(2).contains("on C1 alone"), rows.get(2));
+        assertTrue(
+                rows.get(3).contains(launcher + " timeline SCRIPT -q -o /dev/null"), rows.get(3));
+        assertTrue(rows.get(4).contains("--format tsv"), rows.get(4));
+        for (String row : rows.subList(1, rows.size())) {
+            String[] cells = row.split("\\|");
+            assertTrue(Double.parseDouble(cells[3].trim()) > 0, row);
+            assertTrue(Double.parseDouble(cells[4].trim()) > 0, row);
+        }
+        assertEquals("1.00", rows.get(1).split("\\|")[4].trim(), "the baseline is its own unit");
+
+        CliProcess missing =
+                CliProcess.run(work, "bench", "startup", "--script", "nowhere.xml", "--runs", "1");
+        assertEquals(2, missing.exitCode, missing.stderr);
+        assertTrue(missing.stderr.contains("--script: no such file: nowhere.xml"), missing.stderr);
+    }
+
+    /**
      * {@code bench lod} end to end at two levels, one child per level: the CSV has a row per level
      * with its real triangle count and positive figures, the chart is a PNG, stdout the table, and
      * the child processes' work folder is gone afterwards.
