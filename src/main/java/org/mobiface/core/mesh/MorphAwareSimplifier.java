@@ -33,6 +33,10 @@ import org.mobiface.core.InvalidInputException;
  * bit for bit: seams, part borders and feature points do not move at all, and two vertices that
  * meet exactly in a target (the lip rows of a closed mouth, the lid rows of a blink) still meet
  * exactly. The price is a somewhat larger geometric error than optimal placement at the same count.
+ * {@link Options.Builder#optimalPlacement} (off by default) lets the kept vertex of an edge whose
+ * two ends no target moves (interior, unlocked, unpartnered) go to the optimum of the quadric
+ * summed over the poses instead; its position is then the same in every pose, so the targets'
+ * deltas there stay zero. docs/simplification.md has what it did to the default head's levels.
  *
  * <p>Closures: two vertices that are distinct in some pose but coincide (within {@link
  * Options.Builder#contactTolerance}) in another are <em>partners</em>; a partnered vertex is only
@@ -107,6 +111,7 @@ public final class MorphAwareSimplifier {
         private final String[] dropParts;
         private final String[] weightedParts;
         private final double[] partWeights;
+        private final String[] placedParts;
 
         private Options(Builder b) {
             this.targetTriangles = b.targetTriangles;
@@ -116,6 +121,7 @@ public final class MorphAwareSimplifier {
             this.contactTolerance = b.contactTolerance;
             this.dropDegenerateTriangles = b.dropDegenerateTriangles;
             this.dropParts = b.dropParts.clone();
+            this.placedParts = b.placedParts.clone();
             this.weightedParts = b.weightedParts.toArray(new String[0]);
             this.partWeights = new double[weightedParts.length];
             for (int i = 0; i < partWeights.length; i++) {
@@ -150,6 +156,11 @@ public final class MorphAwareSimplifier {
             return preserveBoundaries;
         }
 
+        /** Names of the parts whose free vertices are placed at the optimum (a copy). */
+        public String[] placedParts() {
+            return placedParts.clone();
+        }
+
         /** A copy. */
         public int[] lockedVertices() {
             return lockedVertices.clone();
@@ -177,6 +188,7 @@ public final class MorphAwareSimplifier {
             private double contactTolerance = 1e-4;
             private boolean dropDegenerateTriangles;
             private String[] dropParts = new String[0];
+            private String[] placedParts = new String[0];
             private final List<String> weightedParts = new ArrayList<>();
             private final List<Double> partWeights = new ArrayList<>();
 
@@ -216,6 +228,19 @@ public final class MorphAwareSimplifier {
              */
             public Builder preserveBoundaries(boolean on) {
                 this.preserveBoundaries = on;
+                return this;
+            }
+
+            /**
+             * Parts whose <em>free</em> vertices are placed at the optimum (none by default: every
+             * collapse is a half-edge collapse). Where both ends of an edge are free (interior,
+             * unlocked, unpartnered, moved by no target, so one position serves every pose, and
+             * every triangle at them in these parts), the kept vertex goes to the quadric optimum
+             * summed over the poses instead of staying at an endpoint, and its texture coordinate
+             * is interpolated along the edge. Unknown names are errors.
+             */
+            public Builder optimalPlacement(String... parts) {
+                this.placedParts = parts.clone();
                 return this;
             }
 
@@ -388,6 +413,9 @@ public final class MorphAwareSimplifier {
         PosePositions positions = loadPoses(base, targets);
         Connectivity connectivity = buildAdjacency(positions, base, options.dropParts, diag);
         float[] texCoords = weldTexturePoles(connectivity, base);
+        if (texCoords == null && options.placedParts.length > 0) {
+            texCoords = base.texCoordsView().clone(); // placed vertices get new coordinates
+        }
         InputNormals normals = sumInputNormals(positions, connectivity, base, targets);
         int[] contactLocks = new int[base.vertexCount()];
         int[] partner =
@@ -403,6 +431,14 @@ public final class MorphAwareSimplifier {
                         mesh.featurePoints().values(),
                         contactLocks,
                         partner);
+        if (options.placedParts.length > 0) {
+            boolean[] placedPart = new boolean[base.parts().size()];
+            for (int i = 0; i < placedPart.length; i++) {
+                placedPart[i] =
+                        Arrays.asList(options.placedParts).contains(base.parts().get(i).name());
+            }
+            kinds.free = freeVertices(connectivity, kinds, targets, placedPart);
+        }
         PoseQuadrics quadrics =
                 computePoseQuadrics(
                         positions,
@@ -421,7 +457,8 @@ public final class MorphAwareSimplifier {
                         diag,
                         queue,
                         options.targetTriangles,
-                        tolerance);
+                        tolerance,
+                        texCoords);
         String note = note(connectivity, base, options.targetTriangles, tolerance, collapses.count);
         Compaction kept =
                 compactMesh(connectivity, mesh.featurePoints().values(), options.lockedVertices);
@@ -483,6 +520,16 @@ public final class MorphAwareSimplifier {
         if (dropping >= base.triangleCount()) {
             throw InvalidInputException.inField(
                     src, "dropParts", "would drop every triangle of the mesh");
+        }
+        for (String name : options.placedParts) {
+            boolean found = false;
+            for (MeshPart part : base.parts()) {
+                found |= part.name().equals(name);
+            }
+            if (!found) {
+                throw InvalidInputException.inField(
+                        src, "optimalPlacement", "the mesh has no part named '" + name + "'");
+            }
         }
         for (int i = 0; i < options.weightedParts.length; i++) {
             boolean found = false;
@@ -645,6 +692,18 @@ public final class MorphAwareSimplifier {
         final int[] partner;
         final int nonManifoldEdges;
 
+        /**
+         * By position vertex: may be placed freely ({@link #freeVertices}); null when every
+         * collapse is a half-edge collapse (the default).
+         */
+        boolean[] free;
+
+        /**
+         * With {@link #free}: whether a free vertex's live ring is interior now (no feature edge),
+         * kept up to date by {@link #collapseEdges} for the kept vertex and its ring.
+         */
+        boolean[] interior;
+
         VertexKinds(int[] lock, int[] partner, int nonManifoldEdges) {
             this.lock = lock;
             this.partner = partner;
@@ -662,6 +721,7 @@ public final class MorphAwareSimplifier {
         final VertexRing w = new VertexRing();
         int[] candidateTo = new int[16];
         double[] candidateCost = new double[16];
+        final double[] at = new double[3];
     }
 
     /** How {@link #collapseEdges} ended: the collapses it made and the largest error among them. */
@@ -1370,6 +1430,58 @@ public final class MorphAwareSimplifier {
         return new VertexKinds(lock, partner, nonManifoldEdges);
     }
 
+    /**
+     * The position vertices whose kept position is a free choice: unlocked, without a partner, in
+     * the listed parts only (every input triangle at it is), and moved by no target (every delta of
+     * every vertex index at that position is zero), so one new position is right in every pose and
+     * every target's delta there stays zero. Such a vertex is placed only while its live ring is
+     * also interior (no seam, part border or open border): {@link VertexKinds#interior}, which this
+     * fills for the input and {@link #collapseEdges} keeps up to date.
+     *
+     * @param mesh read only
+     * @param kinds read; its {@code interior} is filled
+     * @param placedPart by part index: whether its vertices may be placed
+     */
+    static boolean[] freeVertices(
+            Connectivity mesh, VertexKinds kinds, List<MorphTarget> targets, boolean[] placedPart) {
+        int nv = mesh.vertexCount;
+        int[] rep = mesh.rep;
+        boolean[] fixed = new boolean[nv];
+        for (MorphTarget t : targets) {
+            int[] tv = t.verticesView();
+            float[] d = t.positionDeltasView();
+            for (int i = 0; i < tv.length; i++) {
+                if (d[3 * i] != 0 || d[3 * i + 1] != 0 || d[3 * i + 2] != 0) {
+                    fixed[rep[tv[i]]] = true;
+                }
+            }
+        }
+        for (int t = 0; t < mesh.triPart.length; t++) {
+            if (!placedPart[mesh.triPart[t]]) {
+                for (int c = 0; c < 3; c++) {
+                    fixed[rep[mesh.tri[3 * t + c]]] = true;
+                }
+            }
+        }
+        boolean[] free = new boolean[nv];
+        kinds.interior = new boolean[nv];
+        VertexRing ring = new VertexRing();
+        for (int r = 0; r < nv; r++) {
+            free[r] = rep[r] == r && !fixed[r] && kinds.lock[r] == 0 && kinds.partner[r] < 0;
+            if (free[r] && mesh.isLivePosition(r)) {
+                mesh.ring(r, ring);
+                kinds.interior[r] = ring.features == 0;
+            }
+        }
+        return free;
+    }
+
+    /** Whether u and v may merge at a free position now: both free and both interior. */
+    private static boolean placeable(int u, int v, VertexKinds kinds) {
+        boolean[] free = kinds.free, interior = kinds.interior;
+        return free != null && free[u] && free[v] && interior[u] && interior[v];
+    }
+
     /** Each part's error weight ({@link Options#partWeight}), by part index. */
     private static double[] partWeights(Mesh base, Options options) {
         double[] partWeight = new double[base.parts().size()];
@@ -1624,6 +1736,7 @@ public final class MorphAwareSimplifier {
         if (!removed[u] && kinds.lock[u] == 0) {
             VertexRing ring = scratch.u;
             mesh.ring(u, ring);
+            boolean freeU = kinds.free != null && kinds.free[u] && ring.features == 0;
             if (ring.features == 0 || ring.features == 2) {
                 for (int k = 0; k < ring.size; k++) {
                     if (ring.features == 2 && !ring.feature[k]) {
@@ -1642,7 +1755,11 @@ public final class MorphAwareSimplifier {
                                     pu >= 0 ? Math.max(changed[pu], changed[pv]) : 0);
                     double cost = queue.listed(u, v, since);
                     if (Double.isNaN(cost)) {
-                        cost = quadrics.collapseCost(u, v, positions);
+                        if (freeU && kinds.free[v] && kinds.interior[v]) {
+                            cost = quadrics.placedCost(u, v, positions, scratch.at);
+                        } else {
+                            cost = quadrics.collapseCost(u, v, positions);
+                        }
                         if (pu >= 0) {
                             cost += quadrics.collapseCost(pu, pv, positions);
                         }
@@ -1682,6 +1799,30 @@ public final class MorphAwareSimplifier {
             CollapseQueue queue,
             int target,
             int tolerance) {
+        return collapseEdges(
+                mesh, kinds, quadrics, positions, normals, diag, queue, target, tolerance, null);
+    }
+
+    /**
+     * As above; where {@link VertexKinds#free} allows, the kept vertex goes to the summed quadric's
+     * optimum ({@link PoseQuadrics#placedCost}) when that passes the fold checks (else it stays
+     * where it is, as a half-edge collapse): its position is written into {@code positions} (every
+     * pose, every wedge) and its texture coordinate into {@code texCoords}.
+     *
+     * @param positions read, and written at placed vertices
+     * @param texCoords written at placed vertices (null only when nothing is free)
+     */
+    static Collapses collapseEdges(
+            Connectivity mesh,
+            VertexKinds kinds,
+            PoseQuadrics quadrics,
+            PosePositions positions,
+            InputNormals normals,
+            double diag,
+            CollapseQueue queue,
+            int target,
+            int tolerance,
+            float[] texCoords) {
         int low = target - tolerance;
         boolean[] removed = mesh.removed;
         int[] partner = kinds.partner;
@@ -1699,8 +1840,35 @@ public final class MorphAwareSimplifier {
             }
             int pu = partner[u];
             int pv = pu >= 0 ? partner[v] : -1;
-            if (!canCollapse(
-                    u, v, mesh, kinds.lock, positions, normals, diag, scratch, edgeWedges)) {
+            double[] at = null;
+            if (placeable(u, v, kinds)) {
+                at = scratch.at;
+                quadrics.placedCost(u, v, positions, at);
+                if (!canCollapse(
+                        u,
+                        v,
+                        at,
+                        mesh,
+                        kinds.lock,
+                        positions,
+                        normals,
+                        diag,
+                        scratch,
+                        edgeWedges)) {
+                    at = null; // the optimum folds something: try the plain half-edge
+                }
+            }
+            if (at == null
+                    && !canCollapse(
+                            u,
+                            v,
+                            mesh,
+                            kinds.lock,
+                            positions,
+                            normals,
+                            diag,
+                            scratch,
+                            edgeWedges)) {
                 continue;
             }
             int removes = mesh.trianglesOnEdge(u, v);
@@ -1730,6 +1898,9 @@ public final class MorphAwareSimplifier {
             }
             // The pairs are independent (no shared ring), so collapsing (u, v) leaves the
             // partner's triangles and thus its wedge map as canCollapse found them.
+            if (at != null) {
+                place(u, v, at, mesh, positions, texCoords, edgeWedges);
+            }
             mesh.collapse(u, v, edgeWedges);
             quadrics.merge(u, v, collapses + 1);
             // removed: no candidates left
@@ -1749,6 +1920,17 @@ public final class MorphAwareSimplifier {
                 System.err.printf(
                         "collapse %d -> %d (partner %d -> %d) cost %.3g, %d triangles left%n",
                         u, v, pu, pv, cost, mesh.liveTriangles);
+            }
+            if (kinds.free != null) {
+                // the rings that changed: the kept vertex's and its neighbours'
+                for (int kept : pu >= 0 ? new int[] {v, pv} : new int[] {v}) {
+                    for (int w : aroundKept(kept, mesh, scratch.w)) {
+                        if (kinds.free[w]) {
+                            mesh.ring(w, scratch.v);
+                            kinds.interior[w] = scratch.v.features == 0;
+                        }
+                    }
+                }
             }
             // Re-rank the kept vertices, their rings and the partners of all of them.
             for (int kept : pu >= 0 ? new int[] {v, pv} : new int[] {v}) {
@@ -1825,6 +2007,52 @@ public final class MorphAwareSimplifier {
     }
 
     /**
+     * Moves free vertex v (all its wedges, every pose: no target moves it) to {@code at}, where u
+     * and v merge, before u is collapsed into it; v's texture coordinate becomes the one along the
+     * edge from u to v at the projection of {@code at} (clamped to the edge), between u's wedge and
+     * v's wedge that share its triangles.
+     */
+    private static void place(
+            int u,
+            int v,
+            double[] at,
+            Connectivity mesh,
+            PosePositions positions,
+            float[] texCoords,
+            WedgeMap wedges) {
+        double[] pos = positions.xyz;
+        int poses = positions.count;
+        int ou = u * poses * 3, ov = v * poses * 3;
+        double ex = pos[ov] - pos[ou], ey = pos[ov + 1] - pos[ou + 1];
+        double ez = pos[ov + 2] - pos[ou + 2];
+        double len2 = ex * ex + ey * ey + ez * ez;
+        double t =
+                len2 > 0
+                        ? ((at[0] - pos[ou]) * ex
+                                        + (at[1] - pos[ou + 1]) * ey
+                                        + (at[2] - pos[ou + 2]) * ez)
+                                / len2
+                        : 1;
+        t = Math.max(0, Math.min(1, t));
+        for (int m = 0; m < wedges.size; m++) {
+            int from = wedges.from[m], to = wedges.to[m];
+            for (int k = 0; k < 2; k++) {
+                texCoords[2 * to + k] =
+                        (float)
+                                (texCoords[2 * from + k]
+                                        + t * (texCoords[2 * to + k] - texCoords[2 * from + k]));
+            }
+        }
+        int w = v;
+        do {
+            for (int p = 0; p < poses; p++) {
+                System.arraycopy(at, 0, pos, (w * poses + p) * 3, 3);
+            }
+            w = mesh.wedgeNext[w];
+        } while (w != v);
+    }
+
+    /**
      * A coupled collapse must not touch the other pair's neighbourhood. A check: reads {@code
      * mesh}, writes only the scratch's rings u and v.
      */
@@ -1856,6 +2084,24 @@ public final class MorphAwareSimplifier {
     static boolean canCollapse(
             int u,
             int v,
+            Connectivity mesh,
+            int[] lock,
+            PosePositions positions,
+            InputNormals normals,
+            double diag,
+            Scratch scratch,
+            WedgeMap wedges) {
+        return canCollapse(u, v, null, mesh, lock, positions, normals, diag, scratch, wedges);
+    }
+
+    /**
+     * As above, with the kept vertex v moved to {@code at} (null: where it is): then the fold
+     * checks also judge v's own triangles, which move with it.
+     */
+    static boolean canCollapse(
+            int u,
+            int v,
+            double[] at,
             Connectivity mesh,
             int[] lock,
             PosePositions positions,
@@ -1924,11 +2170,103 @@ public final class MorphAwareSimplifier {
             int a = tri[3 * t + (c + 1) % 3];
             int b = tri[3 * t + (c + 2) % 3];
             int vw = wedges.to[wedges.find(tri[3 * t + c])];
-            if (foldsInSomePose(u, v, vw, a, b, mesh.rep, positions, normals, minCross)) {
+            if (at == null
+                    ? foldsInSomePose(u, v, vw, a, b, mesh.rep, positions, normals, minCross)
+                    : foldsPlaced(u, at, vw, a, b, mesh.rep, positions, normals, minCross)) {
                 return false;
             }
         }
+        if (at != null) {
+            int[] listV = mesh.vertexTris[v];
+            for (int k = 0; k < mesh.vertexTriCount[v]; k++) {
+                int t = listV[k];
+                if (mesh.cornerOf(t, u) >= 0) {
+                    continue;
+                }
+                int c = mesh.cornerOf(t, v);
+                int a = tri[3 * t + (c + 1) % 3];
+                int b = tri[3 * t + (c + 2) % 3];
+                if (foldsPlaced(
+                        v, at, tri[3 * t + c], a, b, mesh.rep, positions, normals, minCross)) {
+                    return false;
+                }
+            }
+        }
         return true;
+    }
+
+    /**
+     * Whether triangle (m, a, b) becoming (vw, a, b) with vw at {@code at} turns over or faces away
+     * in any pose; m and vw are moved by no target, so {@code at} is their position in every pose,
+     * and only the poses that move a or b, or change the input normals the facing reads, can find
+     * something the neutral does not.
+     */
+    private static boolean foldsPlaced(
+            int m,
+            double[] at,
+            int vw,
+            int a,
+            int b,
+            int[] rep,
+            PosePositions positions,
+            InputNormals normals,
+            double minCross) {
+        long[] moved = positions.moved, changed = normals.moved;
+        int words = positions.words;
+        int oa = a * words, ob = b * words;
+        int ra = rep[a] * words, rb = rep[b] * words, rv = rep[vw] * words;
+        for (int w = 0; w < words; w++) {
+            long poses = moved[oa + w] | moved[ob + w] | changed[ra + w] | changed[rb + w];
+            poses |= changed[rv + w];
+            if (w == 0) {
+                poses |= 1L;
+            }
+            for (long q = poses; q != 0; q &= q - 1) {
+                int p = (w << 6) + Long.numberOfTrailingZeros(q);
+                if (turnsOverTo(positions, p, m, at, a, b, minCross)
+                        || facesAwayAt(positions, normals, rep, p, vw, at, a, b)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** Triangle (m, a, b) becoming (x, a, b) in pose p: degenerate or turned too far? */
+    private static boolean turnsOverTo(
+            PosePositions x, int p, int m, double[] at, int a, int b, double minCross) {
+        double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
+        double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
+        double ux = x.x(p, m) - ax, uy = x.y(p, m) - ay, uz = x.z(p, m) - az;
+        double vx = at[0] - ax, vy = at[1] - ay, vz = at[2] - az;
+        double ox = by * uz - bz * uy, oy = bz * ux - bx * uz, oz = bx * uy - by * ux;
+        double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
+        double ol = Math.sqrt(ox * ox + oy * oy + oz * oz);
+        double nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        if (ol <= minCross) {
+            return false;
+        }
+        if (nl <= minCross) {
+            return true;
+        }
+        return ox * nx + oy * ny + oz * nz <= FLIP_COS * ol * nl;
+    }
+
+    /** {@link #facesAway} for triangle (vw, a, b) with vw at {@code at}. */
+    private static boolean facesAwayAt(
+            PosePositions x,
+            InputNormals normals,
+            int[] rep,
+            int p,
+            int vw,
+            double[] at,
+            int a,
+            int b) {
+        double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
+        double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
+        double vx = at[0] - ax, vy = at[1] - ay, vz = at[2] - az;
+        double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
+        return opposesInput(x.count, normals, rep, p, vw, a, b, nx, ny, nz);
     }
 
     /**
@@ -1985,11 +2323,26 @@ public final class MorphAwareSimplifier {
     private static boolean facesAway(
             PosePositions x, InputNormals normals, int[] rep, int p, int v, int a, int b) {
         int poses = x.count;
-        float[] inputNormal = normals.summed, storedNormal = normals.stored;
         double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
         double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
         double vx = x.x(p, v) - ax, vy = x.y(p, v) - ay, vz = x.z(p, v) - az;
         double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
+        return opposesInput(poses, normals, rep, p, v, a, b, nx, ny, nz);
+    }
+
+    /** Whether normal n of triangle (v, a, b) opposes the input's normals there in pose p. */
+    private static boolean opposesInput(
+            int poses,
+            InputNormals normals,
+            int[] rep,
+            int p,
+            int v,
+            int a,
+            int b,
+            double nx,
+            double ny,
+            double nz) {
+        float[] inputNormal = normals.summed, storedNormal = normals.stored;
         int iv = (rep[v] * poses + p) * 3, ia = (rep[a] * poses + p) * 3;
         int ib = (rep[b] * poses + p) * 3;
         double sx = inputNormal[iv] + inputNormal[ia] + inputNormal[ib];
@@ -2110,13 +2463,17 @@ public final class MorphAwareSimplifier {
         Mesh base = input.base();
         int[] oldOfNew = kept.oldOfNew, newIndex = kept.newIndex;
         int newCount = oldOfNew.length;
-        float[] oldPos = base.positionsView();
         float[] oldUv = texCoords != null ? texCoords : base.texCoordsView();
         float[] positionsOut = new float[newCount * 3];
         float[] uvs = new float[newCount * 2];
+        double[] xyz = positions.xyz;
+        int poses = positions.count;
         for (int k = 0; k < newCount; k++) {
             int o = oldOfNew[k];
-            System.arraycopy(oldPos, o * 3, positionsOut, k * 3, 3);
+            // the neutral's position: the input's float, or where a free vertex was placed
+            for (int c = 0; c < 3; c++) {
+                positionsOut[k * 3 + c] = (float) xyz[o * poses * 3 + c];
+            }
             System.arraycopy(oldUv, o * 2, uvs, k * 2, 2);
         }
         int[] smooth = smoothingGroups(base, kept, wedgeNext);

@@ -3,9 +3,10 @@ package org.mobiface.core.mesh;
 /**
  * Every pose's position of every vertex index, in double, a vertex's poses side by side: {@code
  * (vertex * count + pose) * 3}, pose 0 the neutral and pose t + 1 target t; and which poses move
- * each vertex ({@link #moved}). The simplifier's {@code loadPoses} fills it once; every later stage
- * only reads it (nothing writes {@link #xyz} or {@link #moved} after the constructor). Thread-safe
- * once filled.
+ * each vertex ({@link #moved}). The simplifier's {@code loadPoses} fills it once; after that only
+ * {@code collapseEdges} writes {@link #xyz}, where it places a vertex that no target moves (the
+ * same new position in every pose, so {@link #moved} stays right); nothing writes {@link #moved}
+ * after the constructor. Not thread-safe: one per simplification.
  */
 final class PosePositions {
     final double[] xyz;

@@ -52,6 +52,18 @@ final class PoseQuadrics {
     private final double[] stillSelfCost; // by vertex: its still quadric at its neutral position
     private final boolean[] selfCostValid;
     private final double[] term; // collapseCost's scratch, by pose
+    private final double[] sum = new double[10]; // placedCost's scratch
+    private double[] poseSum; // by vertex, 10: see poseSum(int); made at the first placement
+    private boolean[] poseSumValid;
+
+    /**
+     * The summed quadric's 3x3 part is solved only when |det| exceeds this fraction of its
+     * (trace-like) scale cubed; below, it is nearly singular and the optimum is not trusted.
+     */
+    static final double CONDITION = 1e-9;
+
+    /** The optimum is used only within this many edge lengths of the edge's midpoint. */
+    static final double REACH = 1.0;
 
     PoseQuadrics(int vertexCount, int poses) {
         this.poses = poses;
@@ -155,6 +167,95 @@ final class PoseQuadrics {
         return sum;
     }
 
+    /**
+     * The cost of merging u and v into one vertex at a free position, the same in every pose (both
+     * are moved by no target): Σ over the error poses of (Q_u + Q_v)(x), minimised over the
+     * quadric's optimum (Garland-Heckbert: the 3x3 system of the summed quadric, skipped when it is
+     * ill-conditioned or lands far from the edge), the midpoint and both endpoints. Writes the
+     * chosen x into {@code at} and returns the cost. Reads only.
+     */
+    double placedCost(int u, int v, PosePositions positions, double[] at) {
+        double[] s = sum;
+        double[] su = poseSum(u), sv = poseSum(v);
+        for (int k = 0; k < 10; k++) {
+            s[k] = su[u * 10 + k] + sv[v * 10 + k];
+        }
+        double[] pos = positions.xyz;
+        int ou = u * positions.count * 3, ov = v * positions.count * 3;
+        double ux = pos[ou], uy = pos[ou + 1], uz = pos[ou + 2];
+        double vx = pos[ov], vy = pos[ov + 1], vz = pos[ov + 2];
+        double bestX = vx, bestY = vy, bestZ = vz;
+        double best = quadricAt(s, 0, vx, vy, vz);
+        double e = quadricAt(s, 0, ux, uy, uz);
+        if (e < best) {
+            best = e;
+            bestX = ux;
+            bestY = uy;
+            bestZ = uz;
+        }
+        double mx = (ux + vx) / 2, my = (uy + vy) / 2, mz = (uz + vz) / 2;
+        double fx = (float) mx, fy = (float) my, fz = (float) mz;
+        e = quadricAt(s, 0, fx, fy, fz);
+        if (e < best) {
+            best = e;
+            bestX = fx;
+            bestY = fy;
+            bestZ = fz;
+        }
+        // A = [s0 s3 s4; s3 s1 s5; s4 s5 s2], A x = -(s6, s7, s8), by Cramer's rule.
+        double a = s[0], b = s[3], c = s[4], d = s[1], f = s[5], g = s[2];
+        double c0 = d * g - f * f, c1 = f * c - b * g, c2 = b * f - d * c;
+        double det = a * c0 + b * c1 + c * c2;
+        double norm = Math.abs(a) + Math.abs(d) + Math.abs(g);
+        if (norm > 0 && Math.abs(det) > CONDITION * norm * norm * norm) {
+            double rx = -s[6], ry = -s[7], rz = -s[8];
+            // in float, as the output stores it
+            double x = (float) ((c0 * rx + c1 * ry + c2 * rz) / det);
+            double y = (float) ((c1 * rx + (a * g - c * c) * ry + (b * c - a * f) * rz) / det);
+            double z = (float) ((c2 * rx + (b * c - a * f) * ry + (a * d - b * b) * rz) / det);
+            double ex = vx - ux, ey = vy - uy, ez = vz - uz;
+            double len2 = ex * ex + ey * ey + ez * ez;
+            double dx = x - mx, dy = y - my, dz = z - mz;
+            if (dx * dx + dy * dy + dz * dz <= REACH * REACH * len2) {
+                e = quadricAt(s, 0, x, y, z);
+                if (e < best) {
+                    best = e;
+                    bestX = x;
+                    bestY = y;
+                    bestZ = z;
+                }
+            }
+        }
+        at[0] = bestX;
+        at[1] = bestY;
+        at[2] = bestZ;
+        return Math.max(best, 0);
+    }
+
+    /**
+     * The array holding position vertex r's quadric summed over the error poses at {@code r * 10}
+     * (the still quadric standing in for the unused slots), summed now if {@link #merge} changed
+     * it.
+     */
+    private double[] poseSum(int r) {
+        if (poseSum == null) {
+            poseSum = new double[selfCostValid.length * 10];
+            poseSumValid = new boolean[selfCostValid.length];
+        }
+        if (!poseSumValid[r]) {
+            int o = r * 10;
+            Arrays.fill(poseSum, o, o + 10, 0);
+            for (int p = 0; p < poses; p++) {
+                int q = evaluates(r, p) ? (r * poses + p) * 10 : -1;
+                for (int k = 0; k < 10; k++) {
+                    poseSum[o + k] += q >= 0 ? quadric[q + k] : still[o + k];
+                }
+            }
+            poseSumValid[r] = true;
+        }
+        return poseSum;
+    }
+
     /** The quadric at {@code q[o]} evaluated at (x, y, z). */
     private static double quadricAt(double[] q, int o, double x, double y, double z) {
         return q[o] * x * x
@@ -196,6 +297,9 @@ final class PoseQuadrics {
             evaluated[v * words + w] |= evaluated[u * words + w];
         }
         selfCostValid[v] = false;
+        if (poseSumValid != null) {
+            poseSumValid[v] = false;
+        }
         changed[v] = stamp;
         vertexArea[v] += vertexArea[u];
     }
