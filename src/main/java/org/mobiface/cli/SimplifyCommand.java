@@ -105,6 +105,17 @@ final class SimplifyCommand implements Callable<Integer> {
     int samples;
 
     @Option(
+            names = "--place",
+            paramLabel = "PART[,PART...]",
+            split = ",",
+            description =
+                    "Move the kept vertex to the error quadric's optimum where its position is"
+                            + " free (both ends interior and moved by no target) in these parts;"
+                            + " off by default: on the default head it lowers 922 and 552 and"
+                            + " raises the lower levels (docs/simplification.md).")
+    List<String> place = new ArrayList<>();
+
+    @Option(
             names = {"-q", "--quiet"},
             description = "No messages on stderr, only errors.")
     boolean quiet;
@@ -146,6 +157,22 @@ final class SimplifyCommand implements Callable<Integer> {
         TreeSet<Integer> counts = new TreeSet<>(java.util.Comparator.reverseOrder());
         counts.addAll(triangles);
 
+        String[] placed = place.toArray(new String[0]);
+        List<String> parts = new ArrayList<>();
+        for (var part : full.base().parts()) {
+            parts.add(part.name());
+        }
+        for (String p : placed) {
+            if (!parts.contains(p)) {
+                throw InvalidInputException.inField(
+                        "command line",
+                        "--place",
+                        "the model has no part '"
+                                + p
+                                + "'; its parts: "
+                                + String.join(", ", parts));
+            }
+        }
         ByteArrayOutputStream json = new ByteArrayOutputStream();
         try (JsonGenerator g = new JsonFactory().createGenerator(json, JsonEncoding.UTF8)) {
             g.useDefaultPrettyPrinter();
@@ -156,17 +183,23 @@ final class SimplifyCommand implements Callable<Integer> {
             g.writeNumberField("memoryBytes", BinaryModelFormat.memoryBytes(full));
             g.writeStringField("error", targetBlind ? "target-blind" : "morph-aware");
             g.writeNumberField("samples", samples);
+            g.writeArrayFieldStart("placedParts");
+            for (String part : placed) {
+                g.writeString(part);
+            }
+            g.writeEndArray();
             g.writeArrayFieldStart("levels");
             for (int n : counts) {
                 long t0 = System.nanoTime();
                 MorphAwareSimplifier.Result r =
                         isDefault
-                                ? HeadLevels.simplify(full, n, !targetBlind)
+                                ? HeadLevels.simplify(full, n, !targetBlind, placed)
                                 : MorphAwareSimplifier.simplify(
                                         full,
                                         MorphAwareSimplifier.Options.builder()
                                                 .targetTriangles(n)
                                                 .morphAware(!targetBlind)
+                                                .optimalPlacement(placed)
                                                 .build());
                 MorphMesh level = isDefault ? HeadLevels.tuckEyes(r.mesh()) : r.mesh();
                 double seconds = (System.nanoTime() - t0) / 1e9;

@@ -78,6 +78,35 @@ class SimplifyCommandTest {
                         .triangleCount());
     }
 
+    /** --place names the parts whose free vertices go to the quadric's optimum; the report says. */
+    @Test
+    void placementInANamedPartIsReported() throws Exception {
+        Path model = obj("sheet.obj", grid(12, ""));
+        String part =
+                ModelFiles.read(model, new java.util.ArrayList<>()).base().parts().get(0).name();
+        Path out = dir.resolve("placed");
+        CliProcess r =
+                CliProcess.run(
+                        dir,
+                        "simplify",
+                        model.toString(),
+                        "-t",
+                        "40",
+                        "-o",
+                        out.toString(),
+                        "--report",
+                        out.resolve("report.json").toString(),
+                        "--samples",
+                        "200",
+                        "--place",
+                        part);
+        assertEquals(0, r.exitCode, r.stderr);
+        JsonNode report = new ObjectMapper().readTree(out.resolve("report.json").toFile());
+        assertEquals(1, report.get("placedParts").size());
+        assertEquals(part, report.get("placedParts").get(0).asText());
+        assertEquals(40, report.get("levels").get(0).get("triangles").asInt());
+    }
+
     @Test
     void aCountBelowWhatTheMeshCanReachIsABestEffortNote() throws Exception {
         // a closed octahedron: the link condition keeps a closed part at 4 triangles or more
@@ -132,6 +161,9 @@ class SimplifyCommandTest {
                         new String[] {"simplify", sheet.toString(), "-t", "x", "-o", "o"},
                         new String[] {
                             "simplify", sheet.toString(), "-t", "9", "-o", "o", "--format", "gif"
+                        },
+                        new String[] {
+                            "simplify", sheet.toString(), "-t", "9", "-o", "o", "--place", "nosuch"
                         },
                         new String[] {"simplify", degenerate.toString(), "-t", "9", "-o", "o"},
                         new String[] {"simplify", outOfRange.toString(), "-t", "9", "-o", "o"},

@@ -82,13 +82,24 @@ public final class HeadLevels {
      */
     public static MorphAwareSimplifier.Result simplify(
             MorphMesh master, int triangles, boolean morphAware) {
+        return simplify(master, triangles, morphAware, new String[0]);
+    }
+
+    /**
+     * {@link #simplify(MorphMesh, int, boolean)} with {@link
+     * MorphAwareSimplifier.Options.Builder#optimalPlacement} in {@code placedParts} (none for the
+     * shipped levels: docs/simplification.md says why).
+     */
+    public static MorphAwareSimplifier.Result simplify(
+            MorphMesh master, int triangles, boolean morphAware, String... placedParts) {
         List<String> present = new ArrayList<>();
         for (var part : master.base().parts()) {
             present.add(part.name());
         }
         List<String> drop = new ArrayList<>();
         int[] lipLocks = lipOverTeeth(master);
-        MorphAwareSimplifier.Result r = run(master, triangles, morphAware, drop, lipLocks);
+        MorphAwareSimplifier.Result r =
+                run(master, triangles, morphAware, drop, lipLocks, placedParts);
         MorphAwareSimplifier.Result best = r;
         for (String part : OPTIONAL_PARTS) {
             if (r.reachedTarget() && !tooLarge(r, part)) {
@@ -98,7 +109,7 @@ public final class HeadLevels {
                 continue;
             }
             drop.add(part);
-            r = run(master, triangles, morphAware, drop, lipLocks);
+            r = run(master, triangles, morphAware, drop, lipLocks, placedParts);
             if (r.reachedTarget() || r.triangleCount() < best.triangleCount()) {
                 best = r;
             }
@@ -245,7 +256,10 @@ public final class HeadLevels {
             int triangles,
             boolean morphAware,
             List<String> drop,
-            int[] lipLocks) {
+            int[] lipLocks,
+            String[] placedParts) {
+        List<String> placed = new ArrayList<>(java.util.Arrays.asList(placedParts));
+        placed.removeAll(drop); // a part left out of the level has nothing to place
         return MorphAwareSimplifier.simplify(
                 master,
                 MorphAwareSimplifier.Options.builder()
@@ -254,6 +268,7 @@ public final class HeadLevels {
                         .dropParts(drop.toArray(new String[0]))
                         .partWeight(EYES, EYE_WEIGHT)
                         .lockedVertices(drop.contains(TEETH) ? new int[0] : lipLocks)
+                        .optimalPlacement(placed.toArray(new String[0]))
                         .build());
     }
 
