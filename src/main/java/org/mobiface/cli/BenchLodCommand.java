@@ -56,6 +56,14 @@ import picocli.CommandLine.Option;
         })
 final class BenchLodCommand implements Callable<Integer> {
     @Option(
+            names = "--no-class-data",
+            description =
+                    "Start the children without a class-data archive (by default a first,"
+                            + " unmeasured run makes one that the measured runs map, as the"
+                            + " launcher does for every command).")
+    boolean noClassData;
+
+    @Option(
             names = {"-t", "--triangles"},
             split = ",",
             paramLabel = "N,N,...",
@@ -146,11 +154,26 @@ final class BenchLodCommand implements Callable<Integer> {
         List<String> baseline =
                 StartupMeasure.freettsColdStart(
                         java(), System.getProperty("java.class.path"), parsed.spokenText());
+        List<String> archive = new ArrayList<>();
         try {
+            if (!noClassData && jarsOnly(System.getProperty("java.class.path"))) {
+                // As the launcher starts its commands: a first, unmeasured run dumps the classes
+                // it loaded into a class-data archive, and the measured runs map it.
+                Path jsa = work.resolve("lod-startup.jsa");
+                List<String> quiet = List.of("-Xlog:disable", "-Xlog:all=error:stderr");
+                List<String> dump = new ArrayList<>(quiet);
+                dump.add(0, "-XX:ArchiveClassesAtExit=" + jsa);
+                output(lodStartup(files.get(0), weights, n95, dump));
+                if (Files.isRegularFile(jsa)) {
+                    archive.add("-XX:SharedArchiveFile=" + jsa);
+                    archive.add("-Xshare:auto");
+                    archive.addAll(quiet);
+                }
+            }
             for (int r = 0; r < runs; r++) {
                 freetts[r] = value(output(baseline), "startupMillis");
                 for (int i = 0; i < counts.size(); i++) {
-                    String line = output(lodStartup(files.get(i), weights, n95));
+                    String line = output(lodStartup(files.get(i), weights, n95, archive));
                     startup[i][r] = value(line, "startupMillis");
                     fps[i][r] = value(line, "fps");
                 }
@@ -195,9 +218,17 @@ final class BenchLodCommand implements Callable<Integer> {
                 String.format(
                         Locale.ROOT,
                         "FreeTTS cold start (allocate kevin16, speak the script; JVM start to the"
-                                + " end of the speak), median of %d in the same rounds: %.0f ms",
+                                + " end of the speak), median of %d in the same rounds: %.0f ms;"
+                                + " the start-up children %s",
                         runs,
-                        freettsMillis));
+                        freettsMillis,
+                        !archive.isEmpty()
+                                ? "with a class-data archive made by a first, unmeasured run"
+                                        + " (as the launcher starts a command)"
+                                : noClassData
+                                        ? "without a class-data archive (--no-class-data)"
+                                        : "without a class-data archive (CDS archives jars"
+                                                + " only, and the class path has folders)"));
         AtomicFiles.write(csvOut, table.toString().getBytes(StandardCharsets.UTF_8));
         figure.writePng(png, 800, 900);
         System.err.println("mobiface: bench lod: wrote " + csvOut + " and " + png);
@@ -223,13 +254,25 @@ final class BenchLodCommand implements Callable<Integer> {
         return bytes.toByteArray();
     }
 
+    /** Whether every entry of a class path is a jar: CDS refuses to archive from folders. */
+    static boolean jarsOnly(String classPath) {
+        for (String e : classPath.split(java.io.File.pathSeparator)) {
+            if (!e.isEmpty() && !e.endsWith(".jar")) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     private static String java() {
         return Paths.get(System.getProperty("java.home"), "bin", "java").toString();
     }
 
-    private static List<String> lodStartup(Path model, Path weights, DeviceProfile d) {
+    private static List<String> lodStartup(
+            Path model, Path weights, DeviceProfile d, List<String> jvmOptions) {
         List<String> cmd = new ArrayList<>();
         cmd.add(java());
+        cmd.addAll(jvmOptions);
         cmd.add("-cp");
         cmd.add(System.getProperty("java.class.path"));
         cmd.add(LodStartup.class.getName());

@@ -1,6 +1,7 @@
 package org.mobiface.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
@@ -142,6 +143,13 @@ class BenchCommandTest {
         assertTrue(baseline.find(), p.out());
         double freetts = Double.parseDouble(baseline.group(1));
         assertTrue(freetts > 0, p.out());
+        // The children start as the launcher starts a command, from a class-data archive, where
+        // CDS can make one: the launcher's jar, not the build folders the tests run from.
+        assertTrue(
+                p.out().contains("children without a class-data archive (CDS archives jars only"),
+                p.out());
+        assertTrue(BenchLodCommand.jarsOnly("/a/mobiface.jar:/b/lib/x.jar"));
+        assertFalse(BenchLodCommand.jarsOnly("/a/classes:/b/lib/x.jar"));
         for (String row : p.out().split("\n")) {
             if (row.startsWith("| 137 |") || row.startsWith("| 304 |")) {
                 String[] cells = row.split("\\|");
