@@ -1736,7 +1736,6 @@ public final class MorphAwareSimplifier {
         if (!removed[u] && kinds.lock[u] == 0) {
             VertexRing ring = scratch.u;
             mesh.ring(u, ring);
-            boolean freeU = kinds.free != null && kinds.free[u] && ring.features == 0;
             if (ring.features == 0 || ring.features == 2) {
                 for (int k = 0; k < ring.size; k++) {
                     if (ring.features == 2 && !ring.feature[k]) {
@@ -1755,7 +1754,7 @@ public final class MorphAwareSimplifier {
                                     pu >= 0 ? Math.max(changed[pu], changed[pv]) : 0);
                     double cost = queue.listed(u, v, since);
                     if (Double.isNaN(cost)) {
-                        if (freeU && kinds.free[v] && kinds.interior[v]) {
+                        if (placeable(u, v, kinds)) {
                             cost = quadrics.placedCost(u, v, positions, scratch.at);
                         } else {
                             cost = quadrics.collapseCost(u, v, positions);
@@ -1780,37 +1779,19 @@ public final class MorphAwareSimplifier {
      * Takes collapses cheapest first and applies the valid ones until the budget is met. A vertex
      * whose neighbourhood or quadric changed is re-ranked (its list replaced); a candidate found
      * invalid is dropped until then. Collapses that would undershoot the budget by more than the
-     * tolerance are skipped, so the count lands within it.
+     * tolerance are skipped, so the count lands within it. Where {@link VertexKinds#free} allows,
+     * the kept vertex goes to the summed quadric's optimum ({@link PoseQuadrics#placedCost}) when
+     * that passes the fold checks (else it stays where it is, as a half-edge collapse): its
+     * position is written into {@code positions} (every pose, every wedge) and its texture
+     * coordinate into {@code texCoords}.
      *
      * @param mesh changed by each collapse
      * @param kinds read only
      * @param quadrics summed by each collapse
-     * @param positions read only
+     * @param positions read, and written at placed vertices
      * @param normals read only (the fold check's reference)
      * @param queue consumed and re-ranked
-     */
-    static Collapses collapseEdges(
-            Connectivity mesh,
-            VertexKinds kinds,
-            PoseQuadrics quadrics,
-            PosePositions positions,
-            InputNormals normals,
-            double diag,
-            CollapseQueue queue,
-            int target,
-            int tolerance) {
-        return collapseEdges(
-                mesh, kinds, quadrics, positions, normals, diag, queue, target, tolerance, null);
-    }
-
-    /**
-     * As above; where {@link VertexKinds#free} allows, the kept vertex goes to the summed quadric's
-     * optimum ({@link PoseQuadrics#placedCost}) when that passes the fold checks (else it stays
-     * where it is, as a half-edge collapse): its position is written into {@code positions} (every
-     * pose, every wedge) and its texture coordinate into {@code texCoords}.
-     *
-     * @param positions read, and written at placed vertices
-     * @param texCoords written at placed vertices (null only when nothing is free)
+     * @param texCoords written at placed vertices (null when nothing is free)
      */
     static Collapses collapseEdges(
             Connectivity mesh,

@@ -184,24 +184,13 @@ final class PoseQuadrics {
         int ou = u * positions.count * 3, ov = v * positions.count * 3;
         double ux = pos[ou], uy = pos[ou + 1], uz = pos[ou + 2];
         double vx = pos[ov], vy = pos[ov + 1], vz = pos[ov + 2];
-        double bestX = vx, bestY = vy, bestZ = vz;
+        at[0] = vx;
+        at[1] = vy;
+        at[2] = vz;
         double best = quadricAt(s, 0, vx, vy, vz);
-        double e = quadricAt(s, 0, ux, uy, uz);
-        if (e < best) {
-            best = e;
-            bestX = ux;
-            bestY = uy;
-            bestZ = uz;
-        }
+        best = better(s, ux, uy, uz, best, at);
         double mx = (ux + vx) / 2, my = (uy + vy) / 2, mz = (uz + vz) / 2;
-        double fx = (float) mx, fy = (float) my, fz = (float) mz;
-        e = quadricAt(s, 0, fx, fy, fz);
-        if (e < best) {
-            best = e;
-            bestX = fx;
-            bestY = fy;
-            bestZ = fz;
-        }
+        best = better(s, (float) mx, (float) my, (float) mz, best, at);
         // A = [s0 s3 s4; s3 s1 s5; s4 s5 s2], A x = -(s6, s7, s8), by Cramer's rule.
         double a = s[0], b = s[3], c = s[4], d = s[1], f = s[5], g = s[2];
         double c0 = d * g - f * f, c1 = f * c - b * g, c2 = b * f - d * c;
@@ -217,19 +206,25 @@ final class PoseQuadrics {
             double len2 = ex * ex + ey * ey + ez * ez;
             double dx = x - mx, dy = y - my, dz = z - mz;
             if (dx * dx + dy * dy + dz * dz <= REACH * REACH * len2) {
-                e = quadricAt(s, 0, x, y, z);
-                if (e < best) {
-                    best = e;
-                    bestX = x;
-                    bestY = y;
-                    bestZ = z;
-                }
+                best = better(s, x, y, z, best, at);
             }
         }
-        at[0] = bestX;
-        at[1] = bestY;
-        at[2] = bestZ;
         return Math.max(best, 0);
+    }
+
+    /**
+     * The quadric s at (x, y, z), written into {@code at} if it is below {@code best}; the lower.
+     */
+    private static double better(
+            double[] s, double x, double y, double z, double best, double[] at) {
+        double e = quadricAt(s, 0, x, y, z);
+        if (e < best) {
+            at[0] = x;
+            at[1] = y;
+            at[2] = z;
+            return e;
+        }
+        return best;
     }
 
     /**

@@ -63,10 +63,11 @@ final class GlProbe {
     private static boolean started;
     private static boolean desktopSkipped;
 
-    /** The probe's failure, thrown again to every later caller (JOGL's probe runs only once). */
-    private static RuntimeException failed;
-
-    private static Error failedBadly;
+    /**
+     * The probe's failure, a RuntimeException or an Error, thrown again to every later caller
+     * (JOGL's probe runs only once).
+     */
+    private static Throwable failed;
 
     private GlProbe() {}
 
@@ -75,11 +76,11 @@ final class GlProbe {
      * waits for the one {@link #startInBackground()} started, and throws what it threw.
      */
     static synchronized void ensure() {
-        if (failed != null) {
-            throw failed;
+        if (failed instanceof RuntimeException e) {
+            throw e;
         }
-        if (failedBadly != null) {
-            throw failedBadly;
+        if (failed instanceof Error e) {
+            throw e;
         }
         if (probed) {
             return;
@@ -88,11 +89,8 @@ final class GlProbe {
             desktopSkipped = skipDesktopWhereEsIsInstalled();
             probe(REAL);
             probed = true;
-        } catch (RuntimeException e) {
+        } catch (RuntimeException | Error e) {
             failed = e;
-            throw e;
-        } catch (Error e) {
-            failedBadly = e;
             throw e;
         }
     }

@@ -108,18 +108,7 @@ class MorphAwareSimplifierPlacementTest {
 
     @Test
     void noTriangleDegenerateOrTurnedOverInAnyPose() {
-        MorphMesh m = placed.mesh();
-        int[] tris = ProceduralFace.triangles(m.base());
-        for (int t = -1; t < m.targets().size(); t++) {
-            float[] p = ProceduralFace.pose(m, t);
-            for (int k = 0; k < tris.length; k += 3) {
-                int a = tris[k], b = tris[k + 1], c = tris[k + 2];
-                double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
-                double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
-                // a height field seen from +z: every triangle is counter-clockwise
-                assertTrue((ux * vy - uy * vx) / 2 > 1e-6, "pose " + t + " triangle " + k / 3);
-            }
-        }
+        ProceduralFace.assertNoTriangleTurnsOver(placed.mesh(), "placed");
     }
 
     @Test

@@ -483,4 +483,25 @@ final class ProceduralFace {
                         "bulge", Arrays.copyOf(tv, m), Arrays.copyOf(pd, 3 * m), new float[3 * m]));
         return new MorphMesh(base, targets, new ArrayList<>());
     }
+
+    /**
+     * The face is a height field seen from +z: every triangle of a level must stay
+     * counter-clockwise with a non-degenerate area in every pose (neutral and each target at weight
+     * 1).
+     */
+    static void assertNoTriangleTurnsOver(MorphMesh m, String what) {
+        int[] tris = triangles(m.base());
+        for (int t = -1; t < m.targets().size(); t++) {
+            float[] p = pose(m, t);
+            for (int k = 0; k < tris.length; k += 3) {
+                int a = tris[k], b = tris[k + 1], c = tris[k + 2];
+                double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
+                double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
+                double projected = (ux * vy - uy * vx) / 2;
+                org.junit.jupiter.api.Assertions.assertTrue(
+                        projected > 1e-6,
+                        what + " pose " + t + " triangle " + k / 3 + " area " + projected);
+            }
+        }
+    }
 }
