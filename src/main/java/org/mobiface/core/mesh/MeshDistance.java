@@ -352,73 +352,99 @@ public final class MeshDistance {
             return best;
         }
 
-        /** Squared distance to triangle t, by Ericson's Voronoi-region closest point. */
+        /** Squared distance to triangle t. */
         double triangleDistanceSquared(int t, double px, double py, double pz) {
             int ia = tris[3 * t], ib = tris[3 * t + 1], ic = tris[3 * t + 2];
-            double ax = pos[3 * ia], ay = pos[3 * ia + 1], az = pos[3 * ia + 2];
-            double bx = pos[3 * ib], by = pos[3 * ib + 1], bz = pos[3 * ib + 2];
-            double cx = pos[3 * ic], cy = pos[3 * ic + 1], cz = pos[3 * ic + 2];
-            double abx = bx - ax, aby = by - ay, abz = bz - az;
-            double acx = cx - ax, acy = cy - ay, acz = cz - az;
-            double apx = px - ax, apy = py - ay, apz = pz - az;
-            double d1 = abx * apx + aby * apy + abz * apz;
-            double d2 = acx * apx + acy * apy + acz * apz;
-            double qx, qy, qz;
-            if (d1 <= 0 && d2 <= 0) {
-                return sq(px - ax, py - ay, pz - az);
-            }
-            double bpx = px - bx, bpy = py - by, bpz = pz - bz;
-            double d3 = abx * bpx + aby * bpy + abz * bpz;
-            double d4 = acx * bpx + acy * bpy + acz * bpz;
-            if (d3 >= 0 && d4 <= d3) {
-                return sq(px - bx, py - by, pz - bz);
-            }
-            double vc = d1 * d4 - d3 * d2;
-            if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-                double v = d1 / (d1 - d3);
-                qx = ax + v * abx;
-                qy = ay + v * aby;
-                qz = az + v * abz;
-                return sq(px - qx, py - qy, pz - qz);
-            }
-            double cpx = px - cx, cpy = py - cy, cpz = pz - cz;
-            double d5 = abx * cpx + aby * cpy + abz * cpz;
-            double d6 = acx * cpx + acy * cpy + acz * cpz;
-            if (d6 >= 0 && d5 <= d6) {
-                return sq(px - cx, py - cy, pz - cz);
-            }
-            double vb = d5 * d2 - d1 * d6;
-            if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-                double w = d2 / (d2 - d6);
-                qx = ax + w * acx;
-                qy = ay + w * acy;
-                qz = az + w * acz;
-                return sq(px - qx, py - qy, pz - qz);
-            }
-            double va = d3 * d6 - d5 * d4;
-            if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-                double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-                qx = bx + w * (cx - bx);
-                qy = by + w * (cy - by);
-                qz = bz + w * (cz - bz);
-                return sq(px - qx, py - qy, pz - qz);
-            }
-            double denom = va + vb + vc;
-            if (!(denom > 0)) {
-                // degenerate triangle: nearest of its vertices is a safe over-estimate
-                return Math.min(
-                        sq(px - ax, py - ay, pz - az),
-                        Math.min(sq(px - bx, py - by, pz - bz), sq(px - cx, py - cy, pz - cz)));
-            }
-            double v = vb / denom, w = vc / denom;
-            qx = ax + abx * v + acx * w;
-            qy = ay + aby * v + acy * w;
-            qz = az + abz * v + acz * w;
+            return MeshDistance.triangleDistanceSquared(
+                    pos[3 * ia],
+                    pos[3 * ia + 1],
+                    pos[3 * ia + 2],
+                    pos[3 * ib],
+                    pos[3 * ib + 1],
+                    pos[3 * ib + 2],
+                    pos[3 * ic],
+                    pos[3 * ic + 1],
+                    pos[3 * ic + 2],
+                    px,
+                    py,
+                    pz);
+        }
+    }
+
+    /** Squared distance from p to triangle abc, by Ericson's Voronoi-region closest point. */
+    static double triangleDistanceSquared(
+            double ax,
+            double ay,
+            double az,
+            double bx,
+            double by,
+            double bz,
+            double cx,
+            double cy,
+            double cz,
+            double px,
+            double py,
+            double pz) {
+        double abx = bx - ax, aby = by - ay, abz = bz - az;
+        double acx = cx - ax, acy = cy - ay, acz = cz - az;
+        double apx = px - ax, apy = py - ay, apz = pz - az;
+        double d1 = abx * apx + aby * apy + abz * apz;
+        double d2 = acx * apx + acy * apy + acz * apz;
+        double qx, qy, qz;
+        if (d1 <= 0 && d2 <= 0) {
+            return sq(px - ax, py - ay, pz - az);
+        }
+        double bpx = px - bx, bpy = py - by, bpz = pz - bz;
+        double d3 = abx * bpx + aby * bpy + abz * bpz;
+        double d4 = acx * bpx + acy * bpy + acz * bpz;
+        if (d3 >= 0 && d4 <= d3) {
+            return sq(px - bx, py - by, pz - bz);
+        }
+        double vc = d1 * d4 - d3 * d2;
+        if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+            double v = d1 / (d1 - d3);
+            qx = ax + v * abx;
+            qy = ay + v * aby;
+            qz = az + v * abz;
             return sq(px - qx, py - qy, pz - qz);
         }
-
-        private static double sq(double x, double y, double z) {
-            return x * x + y * y + z * z;
+        double cpx = px - cx, cpy = py - cy, cpz = pz - cz;
+        double d5 = abx * cpx + aby * cpy + abz * cpz;
+        double d6 = acx * cpx + acy * cpy + acz * cpz;
+        if (d6 >= 0 && d5 <= d6) {
+            return sq(px - cx, py - cy, pz - cz);
         }
+        double vb = d5 * d2 - d1 * d6;
+        if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+            double w = d2 / (d2 - d6);
+            qx = ax + w * acx;
+            qy = ay + w * acy;
+            qz = az + w * acz;
+            return sq(px - qx, py - qy, pz - qz);
+        }
+        double va = d3 * d6 - d5 * d4;
+        if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+            double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+            qx = bx + w * (cx - bx);
+            qy = by + w * (cy - by);
+            qz = bz + w * (cz - bz);
+            return sq(px - qx, py - qy, pz - qz);
+        }
+        double denom = va + vb + vc;
+        if (!(denom > 0)) {
+            // degenerate triangle: nearest of its vertices is a safe over-estimate
+            return Math.min(
+                    sq(px - ax, py - ay, pz - az),
+                    Math.min(sq(px - bx, py - by, pz - bz), sq(px - cx, py - cy, pz - cz)));
+        }
+        double v = vb / denom, w = vc / denom;
+        qx = ax + abx * v + acx * w;
+        qy = ay + aby * v + acy * w;
+        qz = az + abz * v + acz * w;
+        return sq(px - qx, py - qy, pz - qz);
+    }
+
+    private static double sq(double x, double y, double z) {
+        return x * x + y * y + z * z;
     }
 }
