@@ -8,12 +8,16 @@ import java.util.Arrays;
  * the minimum over every candidate in (cost, u, v) order, the order a heap of all candidates would
  * pop them in, without the stale entries that heap would keep: re-ranking a vertex replaces its
  * list ({@link #set}). The heap keeps each entry's cost beside it, so sifting compares two doubles
- * of one array instead of reaching into two vertices' lists. Not thread-safe: one per
- * simplification.
+ * of one array instead of reaching into two vertices' lists. A candidate whose cost was a lower
+ * bound can be raised to its full cost where it stands ({@link #raiseTop}, for the interior error)
+ * and is then taken only if it is still the cheapest; setting its vertex's list again forgets the
+ * raise. Not thread-safe: one per simplification.
  */
 final class CollapseQueue {
     private final int[][] to;
     private final double[][] cost;
+    private final double[][] base; // the cost each entry was set with: what listed() gives
+    private final boolean[][] raised; // the entry's cost was raised by raiseTop
     private final int[] count;
     private final int[] head;
     private final int[] heap;
@@ -25,6 +29,8 @@ final class CollapseQueue {
     CollapseQueue(int vertices) {
         to = new int[vertices][];
         cost = new double[vertices][];
+        base = new double[vertices][];
+        raised = new boolean[vertices][];
         count = new int[vertices];
         head = new int[vertices];
         heap = new int[vertices];
@@ -44,7 +50,7 @@ final class CollapseQueue {
         }
         for (int i = 0; i < count[u]; i++) {
             if (to[u][i] == v) {
-                return cost[u][i];
+                return base[u][i];
             }
         }
         return Double.NaN;
@@ -60,6 +66,8 @@ final class CollapseQueue {
         if (to[u] == null || to[u].length < n) {
             to[u] = new int[Math.max(n, 8)];
             cost[u] = new double[Math.max(n, 8)];
+            base[u] = new double[Math.max(n, 8)];
+            raised[u] = new boolean[Math.max(n, 8)];
         }
         int[] t = to[u];
         double[] c = cost[u];
@@ -76,8 +84,44 @@ final class CollapseQueue {
             t[j] = vi;
             c[j] = ci;
         }
+        System.arraycopy(c, 0, base[u], 0, n);
+        Arrays.fill(raised[u], 0, n, false);
         count[u] = n;
         head[u] = 0;
+        update(u);
+    }
+
+    /** Whether the top candidate's cost was raised ({@link #raiseTop}) since its list was set. */
+    boolean topRaised() {
+        int u = heap[0];
+        return raised[u][head[u]];
+    }
+
+    /**
+     * Raises the top candidate's cost to {@code c} (at least its cost now) and marks it raised: it
+     * moves to its place in its vertex's list, and the vertex to its place in the heap. {@link
+     * #listed} still gives the cost the list was set with.
+     */
+    void raiseTop(double c) {
+        int u = heap[0];
+        int[] t = to[u];
+        double[] k = cost[u];
+        double[] b = base[u];
+        boolean[] r = raised[u];
+        int i = head[u];
+        int v = t[i];
+        double bv = b[i];
+        while (i + 1 < count[u] && (k[i + 1] < c || (k[i + 1] == c && t[i + 1] < v))) {
+            t[i] = t[i + 1];
+            k[i] = k[i + 1];
+            b[i] = b[i + 1];
+            r[i] = r[i + 1];
+            i++;
+        }
+        t[i] = v;
+        k[i] = c;
+        b[i] = bv;
+        r[i] = true;
         update(u);
     }
 
