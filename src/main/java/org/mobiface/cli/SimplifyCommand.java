@@ -116,6 +116,16 @@ final class SimplifyCommand implements Callable<Integer> {
     List<String> place = new ArrayList<>();
 
     @Option(
+            names = "--interior",
+            description =
+                    "Also charge each collapse for the master's points it leaves off the new"
+                            + " triangles, in every pose (memory-based error); off by default: on"
+                            + " the default head, with --place skin,eyes,eyeSockets, it lowers"
+                            + " every level, but the target-blind ones too, and it takes about"
+                            + " four times as long (docs/simplification.md).")
+    boolean interior;
+
+    @Option(
             names = {"-q", "--quiet"},
             description = "No messages on stderr, only errors.")
     boolean quiet;
@@ -183,6 +193,7 @@ final class SimplifyCommand implements Callable<Integer> {
             g.writeNumberField("memoryBytes", BinaryModelFormat.memoryBytes(full));
             g.writeStringField("error", targetBlind ? "target-blind" : "morph-aware");
             g.writeNumberField("samples", samples);
+            g.writeBooleanField("interiorError", interior);
             g.writeArrayFieldStart("placedParts");
             for (String part : placed) {
                 g.writeString(part);
@@ -193,13 +204,14 @@ final class SimplifyCommand implements Callable<Integer> {
                 long t0 = System.nanoTime();
                 MorphAwareSimplifier.Result r =
                         isDefault
-                                ? HeadLevels.simplify(full, n, !targetBlind, placed)
+                                ? HeadLevels.simplify(full, n, !targetBlind, interior, placed)
                                 : MorphAwareSimplifier.simplify(
                                         full,
                                         MorphAwareSimplifier.Options.builder()
                                                 .targetTriangles(n)
                                                 .morphAware(!targetBlind)
                                                 .optimalPlacement(placed)
+                                                .interiorError(interior)
                                                 .build());
                 MorphMesh level = isDefault ? HeadLevels.tuckEyes(r.mesh()) : r.mesh();
                 double seconds = (System.nanoTime() - t0) / 1e9;

@@ -15,7 +15,9 @@ import org.mobiface.core.mesh.MorphMesh;
  * with two class paths back to back (an older build's classes first for "before"), as BENCHMARKS.md
  * does.
  *
- * <p>Usage (test scope): {@code SimplifyCpuTime [triangles] [runs]} (default 922, 12).
+ * <p>Usage (test scope): {@code SimplifyCpuTime [triangles] [runs] [PART,PART... | -] [interior]}
+ * (default 922, 12, no placement, no interior error): the third argument is the parts to place
+ * ({@code simplify --place}), the fourth {@code interior} for {@code simplify --interior}.
  */
 public final class SimplifyCpuTime {
     private SimplifyCpuTime() {}
@@ -23,12 +25,15 @@ public final class SimplifyCpuTime {
     public static void main(String[] args) {
         int triangles = args.length > 0 ? Integer.parseInt(args[0]) : 922;
         int runs = args.length > 1 ? Integer.parseInt(args[1]) : 12;
+        String[] placed =
+                args.length > 2 && !args[2].equals("-") ? args[2].split(",") : new String[0];
+        boolean interior = args.length > 3 && args[3].equals("interior");
         MorphMesh master = DefaultHead.generate();
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         double[] ms = new double[runs];
         for (int i = 0; i < runs; i++) {
             long t = mx.getCurrentThreadCpuTime();
-            HeadLevels.simplify(master, triangles, true);
+            HeadLevels.simplify(master, triangles, true, interior, placed);
             ms[i] = (mx.getCurrentThreadCpuTime() - t) / 1e6;
         }
         double[] warm = Arrays.copyOfRange(ms, runs / 2, runs);

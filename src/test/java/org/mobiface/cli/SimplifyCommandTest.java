@@ -64,6 +64,7 @@ class SimplifyCommandTest {
         assertEquals(0, r.exitCode, r.stderr);
         JsonNode report = new ObjectMapper().readTree(out.resolve("report.json").toFile());
         assertEquals(288, report.get("triangles").asInt());
+        assertFalse(report.get("interiorError").asBoolean());
         JsonNode levels = report.get("levels");
         assertEquals(2, levels.size());
         assertEquals(100, levels.get(0).get("target").asInt());
@@ -79,27 +80,45 @@ class SimplifyCommandTest {
     }
 
     /** --place names the parts whose free vertices go to the quadric's optimum; the report says. */
+    /** {@code simplify MODEL -t 40 -o OUT --report OUT/report.json --samples 200 EXTRA...}. */
+    private CliProcess simplifyTo40(Path model, Path out, String... extra) throws Exception {
+        List<String> args =
+                new java.util.ArrayList<>(
+                        List.of(
+                                "simplify",
+                                model.toString(),
+                                "-t",
+                                "40",
+                                "-o",
+                                out.toString(),
+                                "--report",
+                                out.resolve("report.json").toString(),
+                                "--samples",
+                                "200"));
+        args.addAll(List.of(extra));
+        return CliProcess.run(dir, args.toArray(new String[0]));
+    }
+
+    /** --interior charges collapses for the points they leave off the new triangles; reported. */
+    @Test
+    void interiorErrorIsReported() throws Exception {
+        Path model = obj("sheet.obj", grid(12, ""));
+        Path out = dir.resolve("interior");
+        CliProcess r = simplifyTo40(model, out, "--interior");
+        assertEquals(0, r.exitCode, r.stderr);
+        JsonNode report = new ObjectMapper().readTree(out.resolve("report.json").toFile());
+        assertTrue(report.get("interiorError").asBoolean());
+        assertEquals(40, report.get("levels").get(0).get("triangles").asInt());
+        assertTrue(Files.isRegularFile(out.resolve("sheet-40.mfm")));
+    }
+
     @Test
     void placementInANamedPartIsReported() throws Exception {
         Path model = obj("sheet.obj", grid(12, ""));
         String part =
                 ModelFiles.read(model, new java.util.ArrayList<>()).base().parts().get(0).name();
         Path out = dir.resolve("placed");
-        CliProcess r =
-                CliProcess.run(
-                        dir,
-                        "simplify",
-                        model.toString(),
-                        "-t",
-                        "40",
-                        "-o",
-                        out.toString(),
-                        "--report",
-                        out.resolve("report.json").toString(),
-                        "--samples",
-                        "200",
-                        "--place",
-                        part);
+        CliProcess r = simplifyTo40(model, out, "--place", part);
         assertEquals(0, r.exitCode, r.stderr);
         JsonNode report = new ObjectMapper().readTree(out.resolve("report.json").toFile());
         assertEquals(1, report.get("placedParts").size());

@@ -82,16 +82,21 @@ public final class HeadLevels {
      */
     public static MorphAwareSimplifier.Result simplify(
             MorphMesh master, int triangles, boolean morphAware) {
-        return simplify(master, triangles, morphAware, new String[0]);
+        return simplify(master, triangles, morphAware, false);
     }
 
     /**
      * {@link #simplify(MorphMesh, int, boolean)} with {@link
-     * MorphAwareSimplifier.Options.Builder#optimalPlacement} in {@code placedParts} (none for the
-     * shipped levels: docs/simplification.md says why).
+     * MorphAwareSimplifier.Options.Builder#interiorError} as given and {@link
+     * MorphAwareSimplifier.Options.Builder#optimalPlacement} in {@code placedParts} (off and none
+     * for the shipped levels: docs/simplification.md says why).
      */
     public static MorphAwareSimplifier.Result simplify(
-            MorphMesh master, int triangles, boolean morphAware, String... placedParts) {
+            MorphMesh master,
+            int triangles,
+            boolean morphAware,
+            boolean interiorError,
+            String... placedParts) {
         List<String> present = new ArrayList<>();
         for (var part : master.base().parts()) {
             present.add(part.name());
@@ -99,7 +104,7 @@ public final class HeadLevels {
         List<String> drop = new ArrayList<>();
         int[] lipLocks = lipOverTeeth(master);
         MorphAwareSimplifier.Result r =
-                run(master, triangles, morphAware, drop, lipLocks, placedParts);
+                run(master, triangles, morphAware, interiorError, drop, lipLocks, placedParts);
         MorphAwareSimplifier.Result best = r;
         for (String part : OPTIONAL_PARTS) {
             if (r.reachedTarget() && !tooLarge(r, part)) {
@@ -109,7 +114,7 @@ public final class HeadLevels {
                 continue;
             }
             drop.add(part);
-            r = run(master, triangles, morphAware, drop, lipLocks, placedParts);
+            r = run(master, triangles, morphAware, interiorError, drop, lipLocks, placedParts);
             if (r.reachedTarget() || r.triangleCount() < best.triangleCount()) {
                 best = r;
             }
@@ -255,6 +260,7 @@ public final class HeadLevels {
             MorphMesh master,
             int triangles,
             boolean morphAware,
+            boolean interiorError,
             List<String> drop,
             int[] lipLocks,
             String[] placedParts) {
@@ -269,6 +275,7 @@ public final class HeadLevels {
                         .partWeight(EYES, EYE_WEIGHT)
                         .lockedVertices(drop.contains(TEETH) ? new int[0] : lipLocks)
                         .optimalPlacement(placed.toArray(new String[0]))
+                        .interiorError(interiorError)
                         .build());
     }
 

@@ -83,6 +83,16 @@ public final class MorphAwareSimplifier {
     static final double REGULARIZATION = 1e-3;
 
     /**
+     * Weight of the interior error ({@link Options.Builder#interiorError}): a collapse costs this
+     * times the area it covers times the error poses times the largest squared distance of the
+     * master's points it stands for to the new fan, as if all of that area lay that far off in
+     * every pose. Chosen on the default head from 0.3, 1, 3 and 10, each with the tie-breaking
+     * {@link #REGULARIZATION} halved and doubled (docs/simplification.md, measured with the term in
+     * the neutral pose; the shipped term takes every pose).
+     */
+    static final double INTERIOR_WEIGHT = 3;
+
+    /**
      * A collapse may turn a triangle's normal by less than about 80 degrees in any pose: dot of old
      * and new normals must exceed this fraction of their lengths (0 would only refuse true flips; a
      * little margin keeps long chains of collapses from folding slowly).
@@ -112,6 +122,7 @@ public final class MorphAwareSimplifier {
         private final String[] weightedParts;
         private final double[] partWeights;
         private final String[] placedParts;
+        private final boolean interiorError;
 
         private Options(Builder b) {
             this.targetTriangles = b.targetTriangles;
@@ -122,6 +133,7 @@ public final class MorphAwareSimplifier {
             this.dropDegenerateTriangles = b.dropDegenerateTriangles;
             this.dropParts = b.dropParts.clone();
             this.placedParts = b.placedParts.clone();
+            this.interiorError = b.interiorError;
             this.weightedParts = b.weightedParts.toArray(new String[0]);
             this.partWeights = new double[weightedParts.length];
             for (int i = 0; i < partWeights.length; i++) {
@@ -161,6 +173,11 @@ public final class MorphAwareSimplifier {
             return placedParts.clone();
         }
 
+        /** Whether collapses also pay for the master's points they leave off the new surface. */
+        public boolean interiorError() {
+            return interiorError;
+        }
+
         /** A copy. */
         public int[] lockedVertices() {
             return lockedVertices.clone();
@@ -189,6 +206,7 @@ public final class MorphAwareSimplifier {
             private boolean dropDegenerateTriangles;
             private String[] dropParts = new String[0];
             private String[] placedParts = new String[0];
+            private boolean interiorError;
             private final List<String> weightedParts = new ArrayList<>();
             private final List<Double> partWeights = new ArrayList<>();
 
@@ -241,6 +259,24 @@ public final class MorphAwareSimplifier {
              */
             public Builder optimalPlacement(String... parts) {
                 this.placedParts = parts.clone();
+                return this;
+            }
+
+            /**
+             * Also count the error inside the new triangles (default off). The quadrics measure how
+             * far the kept vertex lies from the planes it merged, not how far the new triangles lie
+             * from the master: over a curved region a cheap vertex can still leave a chord far
+             * inside the surface. With this on, each kept vertex keeps the master's vertices it
+             * stands for, and a collapse also costs {@link #INTERIOR_WEIGHT} × its area × the error
+             * poses × the largest squared distance of those points to the triangles the collapse
+             * leaves around the kept vertex, in the neutral and (morph-aware) every pose that moves
+             * one of them ({@link CollapseMemory}; memory-based simplification, after Lindstrom and
+             * Turk). That distance is computed only when the candidate reaches the front of the
+             * queue: the quadric cost is a lower bound, so the order is the one a queue of the full
+             * costs would give.
+             */
+            public Builder interiorError(boolean on) {
+                this.interiorError = on;
                 return this;
             }
 
@@ -446,6 +482,8 @@ public final class MorphAwareSimplifier {
                         connectivity,
                         partWeights(base, options),
                         options.preserveBoundaries);
+        CollapseMemory memory =
+                options.interiorError ? new CollapseMemory(connectivity, positions) : null;
         CollapseQueue queue = rankEdgeCollapses(connectivity, kinds, quadrics, positions);
         Collapses collapses =
                 collapseEdges(
@@ -458,7 +496,8 @@ public final class MorphAwareSimplifier {
                         queue,
                         options.targetTriangles,
                         tolerance,
-                        texCoords);
+                        texCoords,
+                        memory);
         String note = note(connectivity, base, options.targetTriangles, tolerance, collapses.count);
         Compaction kept =
                 compactMesh(connectivity, mesh.featurePoints().values(), options.lockedVertices);
@@ -1775,6 +1814,21 @@ public final class MorphAwareSimplifier {
         queue.set(u, scratch.candidateTo, scratch.candidateCost, n, collapses);
     }
 
+    /** {@link Options.Builder#interiorError}'s term for collapsing u into v (kept at at, or v). */
+    private static double interiorCost(
+            int u,
+            int v,
+            double[] at,
+            Connectivity mesh,
+            PoseQuadrics quadrics,
+            PosePositions positions,
+            CollapseMemory memory) {
+        return INTERIOR_WEIGHT
+                * (quadrics.vertexArea[u] + quadrics.vertexArea[v])
+                * quadrics.poses
+                * memory.cost(mesh, positions, u, v, at, quadrics.poses > 1);
+    }
+
     /**
      * Takes collapses cheapest first and applies the valid ones until the budget is met. A vertex
      * whose neighbourhood or quadric changed is re-ranked (its list replaced); a candidate found
@@ -1792,6 +1846,8 @@ public final class MorphAwareSimplifier {
      * @param normals read only (the fold check's reference)
      * @param queue consumed and re-ranked
      * @param texCoords written at placed vertices (null when nothing is free)
+     * @param memory the points each vertex stands for, merged by each collapse; null without {@link
+     *     Options.Builder#interiorError}
      */
     static Collapses collapseEdges(
             Connectivity mesh,
@@ -1803,7 +1859,8 @@ public final class MorphAwareSimplifier {
             CollapseQueue queue,
             int target,
             int tolerance,
-            float[] texCoords) {
+            float[] texCoords,
+            CollapseMemory memory) {
         int low = target - tolerance;
         boolean[] removed = mesh.removed;
         int[] partner = kinds.partner;
@@ -1815,12 +1872,31 @@ public final class MorphAwareSimplifier {
         while (mesh.liveTriangles > target && !queue.isEmpty()) {
             int u = queue.topFrom(), v = queue.topTo();
             double cost = queue.topCost();
+            int pu = partner[u];
+            int pv = pu >= 0 ? partner[v] : -1;
+            if (memory != null
+                    && !queue.topRaised()
+                    && !removed[u]
+                    && !removed[v]
+                    && (pv < 0 || !removed[pu] && !removed[pv])) {
+                // The quadric cost is a lower bound: add the interior term and let the candidate
+                // take its place among the others before it is taken.
+                double[] at = null;
+                if (placeable(u, v, kinds)) {
+                    at = scratch.at;
+                    quadrics.placedCost(u, v, positions, at);
+                }
+                double m = interiorCost(u, v, at, mesh, quadrics, positions, memory);
+                if (pv >= 0) {
+                    m += interiorCost(pu, pv, null, mesh, quadrics, positions, memory);
+                }
+                queue.raiseTop(cost + m);
+                continue;
+            }
             queue.advance();
             if (removed[u] || removed[v]) {
                 continue;
             }
-            int pu = partner[u];
-            int pv = pu >= 0 ? partner[v] : -1;
             double[] at = null;
             if (placeable(u, v, kinds)) {
                 at = scratch.at;
@@ -1884,11 +1960,17 @@ public final class MorphAwareSimplifier {
             }
             mesh.collapse(u, v, edgeWedges);
             quadrics.merge(u, v, collapses + 1);
+            if (memory != null) {
+                memory.merge(u, v);
+            }
             // removed: no candidates left
             pushCandidates(u, mesh, kinds, quadrics, positions, collapses, queue, scratch);
             if (pu >= 0) {
                 mesh.collapse(pu, pv, partnerWedges);
                 quadrics.merge(pu, pv, collapses + 1);
+                if (memory != null) {
+                    memory.merge(pu, pv);
+                }
                 pushCandidates(pu, mesh, kinds, quadrics, positions, collapses, queue, scratch);
             }
             double covered = quadrics.vertexArea[v] + (pu >= 0 ? quadrics.vertexArea[pv] : 0);

@@ -49,7 +49,7 @@ class MorphAwareSimplifierStagesTest {
                 MorphAwareSimplifier.rankEdgeCollapses(mesh, kinds, quadrics, positions);
         int half = mesh.liveTriangles / 2;
         MorphAwareSimplifier.collapseEdges(
-                mesh, kinds, quadrics, positions, normals, diag, queue, half, 2, null);
+                mesh, kinds, quadrics, positions, normals, diag, queue, half, 2, null, null);
         assertTrue(Math.abs(mesh.liveTriangles - half) <= 2, mesh.liveTriangles + " triangles");
 
         List<Object> before = state(mesh, kinds, positions, normals, quadrics);
