@@ -68,10 +68,11 @@ class MorphAwareSimplifierInteriorTest {
     }
 
     /**
-     * At 304 and 137. At 600 one triangle of the option's level stands almost edge-on to the view
-     * in every pose (projected area 1e-10 against the 1e-6 asked here): it passes the simplifier's
-     * own checks (3D area, facing not against the input's normals), which a different order of
-     * collapses reaches; docs/simplification.md lists it among the reasons the option is off.
+     * At 304 and 137. At 600 one triangle of the option's level stands edge-on to the view (its
+     * corners in a line seen from the front; 3D area 1.3e-4, projected 1e-10 against the 1e-6 asked
+     * here), 77° from the input's normals at its corners: inside what the simplifier allows (facing
+     * is refused past 90°, a turn past about 80°), and a different order of collapses reaches it;
+     * docs/simplification.md lists it among the reasons the option is off.
      */
     @Test
     void keepsEveryLevelCheck() {
