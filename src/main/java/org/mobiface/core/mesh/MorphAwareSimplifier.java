@@ -273,7 +273,8 @@ public final class MorphAwareSimplifier {
              * one of them ({@link CollapseMemory}; memory-based simplification, after Lindstrom and
              * Turk). That distance is computed only when the candidate reaches the front of the
              * queue: the quadric cost is a lower bound, so the order is the one a queue of the full
-             * costs would give.
+             * costs would give, with one approximation: a raised cost stands until its vertex is
+             * re-ranked, though a collapse two rings away can change the fan it was measured on.
              */
             public Builder interiorError(boolean on) {
                 this.interiorError = on;
