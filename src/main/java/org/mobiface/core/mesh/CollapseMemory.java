@@ -171,7 +171,7 @@ final class CollapseMemory {
         for (int side = 0; side < 2; side++) {
             for (int p = head[side == 0 ? u : v]; p >= 0; p = next[p]) {
                 double px, py, pz;
-                if (pose > 0 && (positions.moved[p * words + (pose >>> 6)] & (1L << pose)) != 0) {
+                if (positions.moves(p, pose)) {
                     int o = p * stride + pose * 3;
                     px = pos[o];
                     py = pos[o + 1];

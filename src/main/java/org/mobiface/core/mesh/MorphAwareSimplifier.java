@@ -1815,6 +1815,24 @@ public final class MorphAwareSimplifier {
         queue.set(u, scratch.candidateTo, scratch.candidateCost, n, collapses);
     }
 
+    /**
+     * Where u and v would merge: the summed quadric's best point ({@link PoseQuadrics#placedCost}),
+     * in {@code scratch.at}, when both may be placed; null for a half-edge collapse (v stays).
+     */
+    private static double[] placement(
+            int u,
+            int v,
+            VertexKinds kinds,
+            PoseQuadrics quadrics,
+            PosePositions positions,
+            Scratch scratch) {
+        if (!placeable(u, v, kinds)) {
+            return null;
+        }
+        quadrics.placedCost(u, v, positions, scratch.at);
+        return scratch.at;
+    }
+
     /** {@link Options.Builder#interiorError}'s term for collapsing u into v (kept at at, or v). */
     private static double interiorCost(
             int u,
@@ -1882,11 +1900,7 @@ public final class MorphAwareSimplifier {
                     && (pv < 0 || !removed[pu] && !removed[pv])) {
                 // The quadric cost is a lower bound: add the interior term and let the candidate
                 // take its place among the others before it is taken.
-                double[] at = null;
-                if (placeable(u, v, kinds)) {
-                    at = scratch.at;
-                    quadrics.placedCost(u, v, positions, at);
-                }
+                double[] at = placement(u, v, kinds, quadrics, positions, scratch);
                 double m = interiorCost(u, v, at, mesh, quadrics, positions, memory);
                 if (pv >= 0) {
                     m += interiorCost(pu, pv, null, mesh, quadrics, positions, memory);
@@ -1898,23 +1912,20 @@ public final class MorphAwareSimplifier {
             if (removed[u] || removed[v]) {
                 continue;
             }
-            double[] at = null;
-            if (placeable(u, v, kinds)) {
-                at = scratch.at;
-                quadrics.placedCost(u, v, positions, at);
-                if (!canCollapse(
-                        u,
-                        v,
-                        at,
-                        mesh,
-                        kinds.lock,
-                        positions,
-                        normals,
-                        diag,
-                        scratch,
-                        edgeWedges)) {
-                    at = null; // the optimum folds something: try the plain half-edge
-                }
+            double[] at = placement(u, v, kinds, quadrics, positions, scratch);
+            if (at != null
+                    && !canCollapse(
+                            u,
+                            v,
+                            at,
+                            mesh,
+                            kinds.lock,
+                            positions,
+                            normals,
+                            diag,
+                            scratch,
+                            edgeWedges)) {
+                at = null; // the optimum folds something: try the plain half-edge
             }
             if (at == null
                     && !canCollapse(
@@ -2287,8 +2298,8 @@ public final class MorphAwareSimplifier {
             }
             for (long q = poses; q != 0; q &= q - 1) {
                 int p = (w << 6) + Long.numberOfTrailingZeros(q);
-                if (turnsOverTo(positions, p, m, at, a, b, minCross)
-                        || facesAwayAt(positions, normals, rep, p, vw, at, a, b)) {
+                if (turnsOverTo(positions, p, m, at[0], at[1], at[2], a, b, minCross)
+                        || facesAwayAt(positions, normals, rep, p, vw, at[0], at[1], at[2], a, b)) {
                     return true;
                 }
             }
@@ -2296,19 +2307,31 @@ public final class MorphAwareSimplifier {
         return false;
     }
 
-    /** Triangle (m, a, b) becoming (x, a, b) in pose p: degenerate or turned too far? */
+    /**
+     * Triangle (m, a, b) becoming (n, a, b) in pose p, with the new corner n at (nx0, ny0, nz0):
+     * degenerate or turned too far?
+     */
     private static boolean turnsOverTo(
-            PosePositions x, int p, int m, double[] at, int a, int b, double minCross) {
+            PosePositions x,
+            int p,
+            int m,
+            double nx0,
+            double ny0,
+            double nz0,
+            int a,
+            int b,
+            double minCross) {
         double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
         double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
         double ux = x.x(p, m) - ax, uy = x.y(p, m) - ay, uz = x.z(p, m) - az;
-        double vx = at[0] - ax, vy = at[1] - ay, vz = at[2] - az;
+        double vx = nx0 - ax, vy = ny0 - ay, vz = nz0 - az;
+        // normal of (m, a, b) = (a - m) x (b - m) = (b - a) x (m - a)
         double ox = by * uz - bz * uy, oy = bz * ux - bx * uz, oz = bx * uy - by * ux;
         double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
         double ol = Math.sqrt(ox * ox + oy * oy + oz * oz);
         double nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
         if (ol <= minCross) {
-            return false;
+            return false; // already degenerate in this pose: nothing to preserve
         }
         if (nl <= minCross) {
             return true;
@@ -2316,19 +2339,21 @@ public final class MorphAwareSimplifier {
         return ox * nx + oy * ny + oz * nz <= FLIP_COS * ol * nl;
     }
 
-    /** {@link #facesAway} for triangle (vw, a, b) with vw at {@code at}. */
+    /** {@link #facesAway} for triangle (vw, a, b) with vw at (vx0, vy0, vz0). */
     private static boolean facesAwayAt(
             PosePositions x,
             InputNormals normals,
             int[] rep,
             int p,
             int vw,
-            double[] at,
+            double vx0,
+            double vy0,
+            double vz0,
             int a,
             int b) {
         double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
         double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
-        double vx = at[0] - ax, vy = at[1] - ay, vz = at[2] - az;
+        double vx = vx0 - ax, vy = vy0 - ay, vz = vz0 - az;
         double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
         return opposesInput(x.count, normals, rep, p, vw, a, b, nx, ny, nz);
     }
@@ -2386,12 +2411,7 @@ public final class MorphAwareSimplifier {
      */
     private static boolean facesAway(
             PosePositions x, InputNormals normals, int[] rep, int p, int v, int a, int b) {
-        int poses = x.count;
-        double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
-        double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
-        double vx = x.x(p, v) - ax, vy = x.y(p, v) - ay, vz = x.z(p, v) - az;
-        double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
-        return opposesInput(poses, normals, rep, p, v, a, b, nx, ny, nz);
+        return facesAwayAt(x, normals, rep, p, v, x.x(p, v), x.y(p, v), x.z(p, v), a, b);
     }
 
     /** Whether normal n of triangle (v, a, b) opposes the input's normals there in pose p. */
@@ -2428,22 +2448,7 @@ public final class MorphAwareSimplifier {
     /** Triangle (u, a, b) becoming (v, a, b) in pose p: degenerate or turned too far? */
     private static boolean turnsOver(
             PosePositions x, int p, int u, int v, int a, int b, double minCross) {
-        double ax = x.x(p, a), ay = x.y(p, a), az = x.z(p, a);
-        double bx = x.x(p, b) - ax, by = x.y(p, b) - ay, bz = x.z(p, b) - az;
-        double ux = x.x(p, u) - ax, uy = x.y(p, u) - ay, uz = x.z(p, u) - az;
-        double vx = x.x(p, v) - ax, vy = x.y(p, v) - ay, vz = x.z(p, v) - az;
-        // normal of (u, a, b) = (a - u) x (b - u) = (b - a) x (u - a)
-        double ox = by * uz - bz * uy, oy = bz * ux - bx * uz, oz = bx * uy - by * ux;
-        double nx = by * vz - bz * vy, ny = bz * vx - bx * vz, nz = bx * vy - by * vx;
-        double ol = Math.sqrt(ox * ox + oy * oy + oz * oz);
-        double nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
-        if (ol <= minCross) {
-            return false; // already degenerate in this pose: nothing to preserve
-        }
-        if (nl <= minCross) {
-            return true;
-        }
-        return ox * nx + oy * ny + oz * nz <= FLIP_COS * ol * nl;
+        return turnsOverTo(x, p, u, x.x(p, v), x.y(p, v), x.z(p, v), a, b, minCross);
     }
 
     /**
