@@ -126,6 +126,14 @@ final class SimplifyCommand implements Callable<Integer> {
     boolean interior;
 
     @Option(
+            names = "--fit",
+            description =
+                    "After simplifying, move each level's vertices toward the model's surface in"
+                            + " every pose (least squares over samples of both surfaces; locked"
+                            + " vertices, feature points and closures stay; docs/simplification.md).")
+    boolean fit;
+
+    @Option(
             names = {"-q", "--quiet"},
             description = "No messages on stderr, only errors.")
     boolean quiet;
@@ -194,6 +202,7 @@ final class SimplifyCommand implements Callable<Integer> {
             g.writeStringField("error", targetBlind ? "target-blind" : "morph-aware");
             g.writeNumberField("samples", samples);
             g.writeBooleanField("interiorError", interior);
+            g.writeBooleanField("fit", fit);
             g.writeArrayFieldStart("placedParts");
             for (String part : placed) {
                 g.writeString(part);
@@ -212,7 +221,11 @@ final class SimplifyCommand implements Callable<Integer> {
                                                 .morphAware(!targetBlind)
                                                 .optimalPlacement(placed)
                                                 .interiorError(interior)
+                                                .fitPositions(fit)
                                                 .build());
+                if (fit && isDefault) {
+                    r = HeadLevels.fitted(full, r);
+                }
                 MorphMesh level = isDefault ? HeadLevels.tuckEyes(r.mesh()) : r.mesh();
                 double seconds = (System.nanoTime() - t0) / 1e9;
                 Path out = OutputPaths.folder(output).resolve(name + "-" + n + extension());

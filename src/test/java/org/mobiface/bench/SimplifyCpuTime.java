@@ -15,9 +15,11 @@ import org.mobiface.core.mesh.MorphMesh;
  * with two class paths back to back (an older build's classes first for "before"), as BENCHMARKS.md
  * does.
  *
- * <p>Usage (test scope): {@code SimplifyCpuTime [triangles] [runs] [PART,PART... | -] [interior]}
- * (default 922, 12, no placement, no interior error): the third argument is the parts to place
- * ({@code simplify --place}), the fourth {@code interior} for {@code simplify --interior}.
+ * <p>Usage (test scope): {@code SimplifyCpuTime [triangles] [runs] [PART,PART... | -] [interior | -
+ * ] [fit]} (default 922, 12, no placement, no interior error, no fit): the third argument is the
+ * parts to place ({@code simplify --place}), the fourth {@code interior} for {@code simplify
+ * --interior}, the fifth {@code fit} for {@code simplify --fit} ({@link HeadLevels#fitted}, timed
+ * with the simplification).
  */
 public final class SimplifyCpuTime {
     private SimplifyCpuTime() {}
@@ -28,12 +30,16 @@ public final class SimplifyCpuTime {
         String[] placed =
                 args.length > 2 && !args[2].equals("-") ? args[2].split(",") : new String[0];
         boolean interior = args.length > 3 && args[3].equals("interior");
+        boolean fit = args.length > 4 && args[4].equals("fit");
         MorphMesh master = DefaultHead.generate();
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         double[] ms = new double[runs];
         for (int i = 0; i < runs; i++) {
             long t = mx.getCurrentThreadCpuTime();
-            HeadLevels.simplify(master, triangles, true, interior, placed);
+            var r = HeadLevels.simplify(master, triangles, true, interior, placed);
+            if (fit) {
+                HeadLevels.fitted(master, r);
+            }
             ms[i] = (mx.getCurrentThreadCpuTime() - t) / 1e6;
         }
         double[] warm = Arrays.copyOfRange(ms, runs / 2, runs);

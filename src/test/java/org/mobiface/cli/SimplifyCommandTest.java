@@ -112,6 +112,38 @@ class SimplifyCommandTest {
         assertTrue(Files.isRegularFile(out.resolve("sheet-40.mfm")));
     }
 
+    /**
+     * --fit moves the level's vertices toward the model's surface: on a dome, reported, with a
+     * lower RMS distance than the same level unfitted.
+     */
+    @Test
+    void fitIsReportedAndBringsTheLevelCloser() throws Exception {
+        StringBuilder dome = new StringBuilder();
+        int n = 12;
+        for (int y = 0; y <= n; y++) {
+            for (int x = 0; x <= n; x++) {
+                double z = 3 * Math.sin(Math.PI * x / n) * Math.sin(Math.PI * y / n);
+                dome.append("v ").append(x).append(' ').append(y).append(' ').append(z);
+                dome.append('\n');
+            }
+        }
+        Path model = obj("dome.obj", dome + grid(n, "").replaceAll("(?m)^v .*\n", ""));
+        JsonNode[] reports = new JsonNode[2];
+        for (int i = 0; i < 2; i++) {
+            Path out = dir.resolve(i == 0 ? "unfitted" : "fitted");
+            CliProcess r = i == 0 ? simplifyTo40(model, out) : simplifyTo40(model, out, "--fit");
+            assertEquals(0, r.exitCode, r.stderr);
+            reports[i] = new ObjectMapper().readTree(out.resolve("report.json").toFile());
+            assertEquals(i == 1, reports[i].get("fit").asBoolean());
+            assertEquals(40, reports[i].get("levels").get(0).get("triangles").asInt());
+        }
+        double before =
+                reports[0].get("levels").get(0).get("poses").get(0).get("rmsPercent").asDouble();
+        double after =
+                reports[1].get("levels").get(0).get("poses").get(0).get("rmsPercent").asDouble();
+        assertTrue(after < 0.8 * before, "RMS " + before + " -> " + after);
+    }
+
     @Test
     void placementInANamedPartIsReported() throws Exception {
         Path model = obj("sheet.obj", grid(12, ""));

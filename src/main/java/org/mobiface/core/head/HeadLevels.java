@@ -122,6 +122,59 @@ public final class HeadLevels {
         return r.reachedTarget() ? r : best;
     }
 
+    /**
+     * {@code r}, a level of {@code master}, with its vertices fitted to the master's surface in
+     * every pose ({@link MorphAwareSimplifier.Result#fit}), the teeth kept behind the skin: a tooth
+     * vertex the fit takes outside the skin in some pose stays where the simplifier left it (and
+     * the fit is solved again), and if that does not keep every tooth inside, the level is left
+     * unfitted. Tuck the eyes afterwards ({@link #tuckEyes}).
+     */
+    public static MorphAwareSimplifier.Result fitted(
+            MorphMesh master, MorphAwareSimplifier.Result r) {
+        java.util.TreeSet<Integer> fixed = new java.util.TreeSet<>();
+        for (int round = 0; round < 4; round++) {
+            MorphAwareSimplifier.Result f =
+                    r.fit(master, fixed.stream().mapToInt(Integer::intValue).toArray());
+            List<Integer> out = outside(f.mesh(), r.mesh(), TEETH);
+            if (out.isEmpty()) {
+                return f;
+            }
+            if (!fixed.addAll(out)) {
+                break;
+            }
+        }
+        return r;
+    }
+
+    /**
+     * The vertices of part {@code inner} that are outside the skin in some pose of {@code level}
+     * and were inside it in every pose of {@code before} (the same level, other positions).
+     */
+    private static List<Integer> outside(MorphMesh level, MorphMesh before, String inner) {
+        List<Integer> out = new ArrayList<>();
+        MeshPart skin = level.base().part("skin");
+        MeshPart q = level.base().part(inner);
+        if (skin == null || q == null) {
+            return out;
+        }
+        java.util.Set<Integer> seen = new java.util.HashSet<>();
+        for (int pose = 0; pose <= level.targets().size(); pose++) {
+            MorphTarget t = pose == 0 ? null : level.targets().get(pose - 1);
+            float[] p = PoseDistances.posed(level.base(), t);
+            float[] p0 = PoseDistances.posed(before.base(), t);
+            for (int i = 0; i < q.indexCount(); i++) {
+                int v = q.index(i);
+                if (!seen.contains(v)
+                        && !InsideTest.inside(p, skin, v)
+                        && InsideTest.inside(p0, skin, v)) {
+                    seen.add(v);
+                    out.add(v);
+                }
+            }
+        }
+        return out;
+    }
+
     /** The level the shipped assets hold: {@link #simplify} with the eyeballs tucked in. */
     public static MorphMesh level(MorphMesh master, int triangles) {
         return tuckEyes(simplify(master, triangles, true).mesh());
@@ -143,8 +196,8 @@ public final class HeadLevels {
 
     private static MorphMesh tuckInside(MorphMesh level, String inner) {
         Mesh b = level.base();
-        MeshPart skin = part(b, "skin");
-        MeshPart eyes = part(b, inner);
+        MeshPart skin = b.part("skin");
+        MeshPart eyes = b.part(inner);
         if (skin == null || eyes == null) {
             return level;
         }
@@ -238,15 +291,6 @@ public final class HeadLevels {
         return 0;
     }
 
-    private static MeshPart part(Mesh b, String name) {
-        for (MeshPart p : b.parts()) {
-            if (p.name().equals(name)) {
-                return p;
-            }
-        }
-        return null;
-    }
-
     private static boolean tooLarge(MorphAwareSimplifier.Result r, String part) {
         for (var p : r.mesh().base().parts()) {
             if (p.name().equals(part)) {
@@ -290,7 +334,7 @@ public final class HeadLevels {
         var fp = master.featurePoints().get("9.10");
         var chin = master.featurePoints().get("2.1");
         MorphTarget fv = master.target("viseme8");
-        MeshPart skin = part(master.base(), "skin");
+        MeshPart skin = master.base().part("skin");
         if (fp == null || fv == null || skin == null) {
             return new int[0];
         }

@@ -190,9 +190,9 @@ final class CollapseMemory {
                     best =
                             Math.min(
                                     best,
-                                    MeshDistance.triangleDistanceSquared(
+                                    MeshDistance.closestPoint(
                                             q[o], q[o + 1], q[o + 2], q[o + 3], q[o + 4], q[o + 5],
-                                            q[o + 6], q[o + 7], q[o + 8], px, py, pz));
+                                            q[o + 6], q[o + 7], q[o + 8], px, py, pz, null));
                 }
                 worst = Math.max(worst, best);
             }

@@ -123,6 +123,16 @@ public final class Mesh {
         return parts;
     }
 
+    /** The part of that name, or null (the first, if several share it). */
+    public MeshPart part(String name) {
+        for (MeshPart p : parts) {
+            if (p.name().equals(name)) {
+                return p;
+            }
+        }
+        return null;
+    }
+
     /** Materials by name, in insertion order. */
     public Map<String, Material> materials() {
         return materials;

@@ -159,7 +159,7 @@ public final class MeshDistance {
         return new double[] {Math.sqrt(max), Math.sqrt(sum / Math.max(count, 1))};
     }
 
-    private static double area(float[] p, int a, int b, int c) {
+    static double area(float[] p, int a, int b, int c) {
         double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
         double uz = p[3 * b + 2] - p[3 * a + 2];
         double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
@@ -182,6 +182,7 @@ public final class MeshDistance {
         private final int[] cellTris;
         private final int[] stamp;
         private int query;
+        private int nearest;
 
         TriangleGrid(float[] pos, int[] tris) {
             this.pos = pos;
@@ -303,6 +304,7 @@ public final class MeshDistance {
             int cy = clampCell(y, minY, dimY);
             int cz = clampCell(z, minZ, dimZ);
             double best = Double.MAX_VALUE;
+            nearest = -1;
             int maxShell = Math.max(dimX, Math.max(dimY, dimZ));
             for (int r = 0; r <= maxShell; r++) {
                 int x0 = Math.max(cx - r, 0), x1 = Math.min(cx + r, dimX - 1);
@@ -346,16 +348,35 @@ public final class MeshDistance {
                 int t = cellTris[k];
                 if (stamp[t] != query) {
                     stamp[t] = query;
-                    best = Math.min(best, triangleDistanceSquared(t, x, y, z));
+                    double d = triangleDistanceSquared(t, x, y, z);
+                    if (d < best) {
+                        best = d;
+                        nearest = t;
+                    }
                 }
             }
             return best;
         }
 
+        /**
+         * The triangle closest to (x, y, z), with the closest point's barycentric weights of its
+         * three corners in {@code bary[0..2]}.
+         */
+        int closest(double x, double y, double z, double[] bary) {
+            distanceSquared(x, y, z);
+            closestPoint(nearest, x, y, z, bary);
+            return nearest;
+        }
+
         /** Squared distance to triangle t. */
         double triangleDistanceSquared(int t, double px, double py, double pz) {
+            return closestPoint(t, px, py, pz, null);
+        }
+
+        /** {@link MeshDistance#closestPoint} for triangle t. */
+        private double closestPoint(int t, double px, double py, double pz, double[] out) {
             int ia = tris[3 * t], ib = tris[3 * t + 1], ic = tris[3 * t + 2];
-            return MeshDistance.triangleDistanceSquared(
+            return MeshDistance.closestPoint(
                     pos[3 * ia],
                     pos[3 * ia + 1],
                     pos[3 * ia + 2],
@@ -367,12 +388,17 @@ public final class MeshDistance {
                     pos[3 * ic + 2],
                     px,
                     py,
-                    pz);
+                    pz,
+                    out);
         }
     }
 
-    /** Squared distance from p to triangle abc, by Ericson's Voronoi-region closest point. */
-    static double triangleDistanceSquared(
+    /**
+     * Squared distance from p to triangle abc, by Ericson's Voronoi-region closest point; where
+     * {@code out} is not null, the closest point's barycentric coordinates (weights of a, b and c,
+     * summing to 1) in {@code out[0..2]}.
+     */
+    static double closestPoint(
             double ax,
             double ay,
             double az,
@@ -384,7 +410,8 @@ public final class MeshDistance {
             double cz,
             double px,
             double py,
-            double pz) {
+            double pz,
+            double[] out) {
         double abx = bx - ax, aby = by - ay, abz = bz - az;
         double acx = cx - ax, acy = cy - ay, acz = cz - az;
         double apx = px - ax, apy = py - ay, apz = pz - az;
@@ -392,13 +419,13 @@ public final class MeshDistance {
         double d2 = acx * apx + acy * apy + acz * apz;
         double qx, qy, qz;
         if (d1 <= 0 && d2 <= 0) {
-            return sq(px - ax, py - ay, pz - az);
+            return corner(out, 1, 0, sq(px - ax, py - ay, pz - az));
         }
         double bpx = px - bx, bpy = py - by, bpz = pz - bz;
         double d3 = abx * bpx + aby * bpy + abz * bpz;
         double d4 = acx * bpx + acy * bpy + acz * bpz;
         if (d3 >= 0 && d4 <= d3) {
-            return sq(px - bx, py - by, pz - bz);
+            return corner(out, 0, 1, sq(px - bx, py - by, pz - bz));
         }
         double vc = d1 * d4 - d3 * d2;
         if (vc <= 0 && d1 >= 0 && d3 <= 0) {
@@ -406,13 +433,13 @@ public final class MeshDistance {
             qx = ax + v * abx;
             qy = ay + v * aby;
             qz = az + v * abz;
-            return sq(px - qx, py - qy, pz - qz);
+            return corner(out, 1 - v, v, sq(px - qx, py - qy, pz - qz));
         }
         double cpx = px - cx, cpy = py - cy, cpz = pz - cz;
         double d5 = abx * cpx + aby * cpy + abz * cpz;
         double d6 = acx * cpx + acy * cpy + acz * cpz;
         if (d6 >= 0 && d5 <= d6) {
-            return sq(px - cx, py - cy, pz - cz);
+            return corner(out, 0, 0, sq(px - cx, py - cy, pz - cz));
         }
         double vb = d5 * d2 - d1 * d6;
         if (vb <= 0 && d2 >= 0 && d6 <= 0) {
@@ -420,7 +447,7 @@ public final class MeshDistance {
             qx = ax + w * acx;
             qy = ay + w * acy;
             qz = az + w * acz;
-            return sq(px - qx, py - qy, pz - qz);
+            return corner(out, 1 - w, 0, sq(px - qx, py - qy, pz - qz));
         }
         double va = d3 * d6 - d5 * d4;
         if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
@@ -428,20 +455,32 @@ public final class MeshDistance {
             qx = bx + w * (cx - bx);
             qy = by + w * (cy - by);
             qz = bz + w * (cz - bz);
-            return sq(px - qx, py - qy, pz - qz);
+            return corner(out, 0, 1 - w, sq(px - qx, py - qy, pz - qz));
         }
         double denom = va + vb + vc;
         if (!(denom > 0)) {
             // degenerate triangle: nearest of its vertices is a safe over-estimate
-            return Math.min(
-                    sq(px - ax, py - ay, pz - az),
-                    Math.min(sq(px - bx, py - by, pz - bz), sq(px - cx, py - cy, pz - cz)));
+            double da = sq(px - ax, py - ay, pz - az);
+            double db = sq(px - bx, py - by, pz - bz);
+            double dc = sq(px - cx, py - cy, pz - cz);
+            double best = Math.min(da, Math.min(db, dc));
+            return corner(out, best == da ? 1 : 0, best == da || best != db ? 0 : 1, best);
         }
         double v = vb / denom, w = vc / denom;
         qx = ax + abx * v + acx * w;
         qy = ay + aby * v + acy * w;
         qz = az + abz * v + acz * w;
-        return sq(px - qx, py - qy, pz - qz);
+        return corner(out, 1 - v - w, v, sq(px - qx, py - qy, pz - qz));
+    }
+
+    /** Writes the barycentric weights (wa, wb, 1 - wa - wb) to out, if any; returns d2. */
+    private static double corner(double[] out, double wa, double wb, double d2) {
+        if (out != null) {
+            out[0] = wa;
+            out[1] = wb;
+            out[2] = 1 - wa - wb;
+        }
+        return d2;
     }
 
     private static double sq(double x, double y, double z) {

@@ -123,6 +123,7 @@ public final class MorphAwareSimplifier {
         private final double[] partWeights;
         private final String[] placedParts;
         private final boolean interiorError;
+        private final boolean fitPositions;
 
         private Options(Builder b) {
             this.targetTriangles = b.targetTriangles;
@@ -134,6 +135,7 @@ public final class MorphAwareSimplifier {
             this.dropParts = b.dropParts.clone();
             this.placedParts = b.placedParts.clone();
             this.interiorError = b.interiorError;
+            this.fitPositions = b.fitPositions;
             this.weightedParts = b.weightedParts.toArray(new String[0]);
             this.partWeights = new double[weightedParts.length];
             for (int i = 0; i < partWeights.length; i++) {
@@ -178,6 +180,11 @@ public final class MorphAwareSimplifier {
             return interiorError;
         }
 
+        /** Whether the result's vertices are fitted to the input's surface ({@link LevelFit}). */
+        public boolean fitPositions() {
+            return fitPositions;
+        }
+
         /** A copy. */
         public int[] lockedVertices() {
             return lockedVertices.clone();
@@ -207,6 +214,7 @@ public final class MorphAwareSimplifier {
             private String[] dropParts = new String[0];
             private String[] placedParts = new String[0];
             private boolean interiorError;
+            private boolean fitPositions;
             private final List<String> weightedParts = new ArrayList<>();
             private final List<Double> partWeights = new ArrayList<>();
 
@@ -281,6 +289,16 @@ public final class MorphAwareSimplifier {
                 return this;
             }
 
+            /**
+             * After the collapses, move the result's vertices toward the input's surface in every
+             * pose ({@link LevelFit}: the connectivity, texture coordinates and deltas stay; locked
+             * vertices, feature points, closures and contacts do not move). Off by default.
+             */
+            public Builder fitPositions(boolean on) {
+                this.fitPositions = on;
+                return this;
+            }
+
             /** Vertices never removed (in addition to feature point vertices). */
             public Builder lockedVertices(int[] vertices) {
                 this.lockedVertices = vertices.clone();
@@ -343,9 +361,11 @@ public final class MorphAwareSimplifier {
         private final int nonManifoldEdgeCount;
         private final double largestCollapseError;
         private final String note;
+        private final boolean[] kept;
 
         Result(
                 MorphMesh mesh,
+                boolean[] kept,
                 int[] vertexMap,
                 int targetTriangles,
                 boolean reachedTarget,
@@ -354,6 +374,7 @@ public final class MorphAwareSimplifier {
                 double largestCollapseError,
                 String note) {
             this.mesh = mesh;
+            this.kept = kept;
             this.vertexMap = vertexMap;
             this.targetTriangles = targetTriangles;
             this.reachedTarget = reachedTarget;
@@ -365,6 +386,35 @@ public final class MorphAwareSimplifier {
 
         public MorphMesh mesh() {
             return mesh;
+        }
+
+        /**
+         * This result with its mesh fitted to {@code input}'s surface ({@link LevelFit}), the
+         * vertices the simplifier locked (and those in {@code alsoFixed}, new indices) staying
+         * where they are. {@code input} is the model this result was simplified from.
+         */
+        public Result fit(MorphMesh input, int... alsoFixed) {
+            boolean[] fixed = Arrays.copyOf(kept, mesh.base().vertexCount());
+            for (int v : alsoFixed) {
+                fixed[v] = true;
+            }
+            int[] origin = new int[mesh.base().vertexCount()];
+            Arrays.fill(origin, -1);
+            for (int old = 0; old < vertexMap.length; old++) {
+                if (vertexMap[old] >= 0 && origin[vertexMap[old]] < 0) {
+                    origin[vertexMap[old]] = old;
+                }
+            }
+            return new Result(
+                    LevelFit.fit(input, mesh, fixed, origin),
+                    kept,
+                    vertexMap,
+                    targetTriangles,
+                    reachedTarget,
+                    lockedVertexCount,
+                    nonManifoldEdgeCount,
+                    largestCollapseError,
+                    note);
         }
 
         /** Old vertex index to new vertex index, or -1 where the vertex was removed. A copy. */
@@ -432,6 +482,7 @@ public final class MorphAwareSimplifier {
             }
             return new Result(
                     mesh,
+                    new boolean[base.vertexCount()],
                     identity,
                     options.targetTriangles,
                     true,
@@ -511,15 +562,18 @@ public final class MorphAwareSimplifier {
                         connectivity.wedgeNext,
                         connectivity.droppedPart);
         int triangles = reduced.base().triangleCount();
-        return new Result(
-                reduced,
-                kept.newIndex,
-                options.targetTriangles,
-                Math.abs(triangles - options.targetTriangles) <= tolerance,
-                lockedCount(connectivity, kinds),
-                kinds.nonManifoldEdges,
-                collapses.largestError,
-                note);
+        Result result =
+                new Result(
+                        reduced,
+                        keptLocks(connectivity, kinds, kept.newIndex),
+                        kept.newIndex,
+                        options.targetTriangles,
+                        Math.abs(triangles - options.targetTriangles) <= tolerance,
+                        lockedCount(connectivity, kinds),
+                        kinds.nonManifoldEdges,
+                        collapses.largestError,
+                        note);
+        return options.fitPositions ? result.fit(mesh) : result;
     }
 
     /**
@@ -2607,6 +2661,22 @@ public final class MorphAwareSimplifier {
             points.add(new FeaturePoint(fp.id(), newIndex[fp.vertex()]));
         }
         return new MorphMesh(reduced, targets, points);
+    }
+
+    /** Per new vertex, whether its position vertex is locked or has a closure partner. */
+    private static boolean[] keptLocks(Connectivity mesh, VertexKinds kinds, int[] newIndex) {
+        int n = 0;
+        for (int i : newIndex) {
+            n = Math.max(n, i + 1);
+        }
+        boolean[] out = new boolean[n];
+        for (int old = 0; old < newIndex.length; old++) {
+            int r = mesh.rep[old];
+            if (newIndex[old] >= 0 && (kinds.lock[r] != 0 || kinds.partner[r] >= 0)) {
+                out[newIndex[old]] = true;
+            }
+        }
+        return out;
     }
 
     /** Position vertices still in the mesh that could never be removed. */

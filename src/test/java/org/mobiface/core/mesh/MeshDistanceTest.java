@@ -109,6 +109,32 @@ class MeshDistanceTest {
         assertEquals(0.5, g.triangleDistanceSquared(0, 1, 1, 0), 1e-12); // edge bc
     }
 
+    /** The closest point's weights in each region, and the grid's closest triangle. */
+    @Test
+    void closestPointGivesTheWeightsOfTheCorners() {
+        float[] pos = {0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0};
+        MeshDistance.TriangleGrid g =
+                new MeshDistance.TriangleGrid(pos, new int[] {0, 1, 2, 3, 4, 5});
+        double[][] cases = { // query x, y, z; weights of a, b, c
+            {0.2, 0.3, 2, 0.5, 0.2, 0.3}, // face
+            {-1, -1, 0, 1, 0, 0}, // vertex a
+            {1.5, -0.5, 0, 0, 1, 0}, // vertex b
+            {-0.5, 1.5, 0, 0, 0, 1}, // vertex c
+            {0.25, -1, 0, 0.75, 0.25, 0}, // edge ab
+            {-1, 0.25, 0, 0.75, 0, 0.25}, // edge ac
+            {1, 1, 0, 0, 0.5, 0.5}, // edge bc
+        };
+        double[] w = new double[3];
+        for (double[] c : cases) {
+            assertEquals(0, g.closest(c[0], c[1], c[2], w));
+            for (int k = 0; k < 3; k++) {
+                assertEquals(c[3 + k], w[k], 1e-12, java.util.Arrays.toString(c));
+            }
+        }
+        assertEquals(1, g.closest(5.2, 0.3, 1, w));
+        assertEquals(0.5, w[0], 1e-12);
+    }
+
     @Test
     void badArgumentsAreRefused() {
         assertThrows(
