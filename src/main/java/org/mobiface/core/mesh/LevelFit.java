@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Objects;
 import java.util.Random;
 
 /**
@@ -62,12 +63,15 @@ public final class LevelFit {
      *     origins in each pose, as the simplifier judges it, else against the level's own normals
      */
     public static MorphMesh fit(MorphMesh full, MorphMesh level, boolean[] fixed, int[] origin) {
+        Objects.requireNonNull(full, "full");
+        Objects.requireNonNull(fixed, "fixed");
+        Objects.requireNonNull(origin, "origin");
         Mesh b = level.base();
         int nv = b.vertexCount();
         double diag = Math.max(full.base().boundsDiagonal(), 1e-30);
         List<Pose> poses = poses(full, level, origin);
         float[] pos = b.positions();
-        int[] group = groups(pos, b.parts(), nv);
+        int[] group = groups(pos, nv);
         int groups = 0;
         for (int g : group) {
             groups = Math.max(groups, g + 1);
@@ -84,7 +88,7 @@ public final class LevelFit {
                 }
             }
             if (fp != null) {
-                parts.add(new Part(lp, fp, poses, full.base()));
+                parts.add(new Part(lp, fp, poses));
             }
         }
         for (int v = 0; v < nv; v++) {
@@ -300,7 +304,7 @@ public final class LevelFit {
     }
 
     /** Vertices at one position (bit for bit) in one group; groups numbered from 0. */
-    private static int[] groups(float[] pos, List<MeshPart> parts, int nv) {
+    private static int[] groups(float[] pos, int nv) {
         int[] group = new int[nv];
         Map<List<Integer>, Integer> seen = new HashMap<>();
         for (int v = 0; v < nv; v++) {
@@ -486,7 +490,7 @@ public final class LevelFit {
         private double[][] onFull; // per pose and level sample: its closest point on the full part
         private int projectedTriangles;
 
-        Part(MeshPart level, MeshPart full, List<Pose> poses, Mesh fullBase) {
+        Part(MeshPart level, MeshPart full, List<Pose> poses) {
             this.level = level;
             this.poses = poses;
             this.fullTriangles = new int[full.indexCount()];
