@@ -196,12 +196,12 @@ abstract class LevelChecks {
         for (int li = 0; li < levels.size(); li++) {
             MorphMesh m = meshes.get(li);
             Mesh b = m.base();
-            MeshPart skin = part(b, "skin");
+            MeshPart skin = b.part("skin");
             for (int pose = 0; pose <= m.targets().size(); pose++) {
                 String name = pose == 0 ? "base" : m.targets().get(pose - 1).name();
                 float[] p = PoseDistances.posed(b, pose == 0 ? null : m.targets().get(pose - 1));
                 for (String inner : new String[] {"eyes", "teeth"}) {
-                    MeshPart q = part(b, inner);
+                    MeshPart q = b.part(inner);
                     if (q == null) {
                         continue;
                     }
@@ -269,14 +269,5 @@ abstract class LevelChecks {
         double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
         double vz = p[3 * c + 2] - p[3 * a + 2];
         return new double[] {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
-    }
-
-    private static MeshPart part(Mesh b, String name) {
-        for (MeshPart p : b.parts()) {
-            if (p.name().equals(name)) {
-                return p;
-            }
-        }
-        return null;
     }
 }
