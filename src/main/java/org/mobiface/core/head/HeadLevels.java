@@ -131,11 +131,13 @@ public final class HeadLevels {
      */
     public static MorphAwareSimplifier.Result fitted(
             MorphMesh master, MorphAwareSimplifier.Result r) {
+        java.util.Set<Integer> inside = inEveryPose(r.mesh(), TEETH);
         java.util.TreeSet<Integer> fixed = new java.util.TreeSet<>();
         for (int round = 0; round < 4; round++) {
             MorphAwareSimplifier.Result f =
                     r.fit(master, fixed.stream().mapToInt(Integer::intValue).toArray());
-            List<Integer> out = outside(f.mesh(), r.mesh(), TEETH);
+            java.util.Set<Integer> out = new java.util.TreeSet<>(inside);
+            out.removeAll(inEveryPose(f.mesh(), TEETH));
             if (out.isEmpty()) {
                 return f;
             }
@@ -146,33 +148,24 @@ public final class HeadLevels {
         return r;
     }
 
-    /**
-     * The vertices of part {@code inner} that are outside the skin in some pose of {@code level}
-     * and were inside it in every pose of {@code before} (the same level, other positions).
-     */
-    private static List<Integer> outside(MorphMesh level, MorphMesh before, String inner) {
-        List<Integer> out = new ArrayList<>();
+    /** The vertices of part {@code inner} inside the skin in every pose of {@code level}. */
+    private static java.util.Set<Integer> inEveryPose(MorphMesh level, String inner) {
+        java.util.Set<Integer> in = new java.util.TreeSet<>();
         MeshPart skin = level.base().part("skin");
         MeshPart q = level.base().part(inner);
         if (skin == null || q == null) {
-            return out;
+            return in;
         }
-        java.util.Set<Integer> seen = new java.util.HashSet<>();
-        for (int pose = 0; pose <= level.targets().size(); pose++) {
-            MorphTarget t = pose == 0 ? null : level.targets().get(pose - 1);
-            float[] p = PoseDistances.posed(level.base(), t);
-            float[] p0 = PoseDistances.posed(before.base(), t);
-            for (int i = 0; i < q.indexCount(); i++) {
-                int v = q.index(i);
-                if (!seen.contains(v)
-                        && !InsideTest.inside(p, skin, v)
-                        && InsideTest.inside(p0, skin, v)) {
-                    seen.add(v);
-                    out.add(v);
-                }
-            }
+        for (int i = 0; i < q.indexCount(); i++) {
+            in.add(q.index(i));
         }
-        return out;
+        for (int pose = 0; pose <= level.targets().size() && !in.isEmpty(); pose++) {
+            float[] p =
+                    PoseDistances.posed(
+                            level.base(), pose == 0 ? null : level.targets().get(pose - 1));
+            in.removeIf(v -> !InsideTest.inside(p, skin, v));
+        }
+        return in;
     }
 
     /** The level the shipped assets hold: {@link #simplify} with the eyeballs tucked in. */

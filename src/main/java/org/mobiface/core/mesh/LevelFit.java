@@ -71,7 +71,7 @@ public final class LevelFit {
         double diag = Math.max(full.base().boundsDiagonal(), 1e-30);
         List<Pose> poses = poses(full, level, origin);
         float[] pos = b.positions();
-        int[] group = groups(pos, nv);
+        int[] group = sameBits(nv, pos);
         int groups = 0;
         for (int g : group) {
             groups = Math.max(groups, g + 1);
@@ -100,10 +100,11 @@ public final class LevelFit {
             stays[group[f.vertex()]] = true;
         }
         markContacts(pos, poses, group, used, CONTACT * diag, stays);
-        int[] unknown = new int[groups];
+        boolean[] moving = new boolean[groups];
         int n = 0;
         for (int g = 0; g < groups; g++) {
-            unknown[g] = stays[g] ? -1 : n++;
+            moving[g] = !stays[g];
+            n += moving[g] ? 1 : 0;
         }
         if (n == 0 || parts.isEmpty()) {
             return level;
@@ -123,7 +124,7 @@ public final class LevelFit {
                 int[] index = new int[groups];
                 int count = 0;
                 for (int g = 0; g < groups; g++) {
-                    index[g] = unknown[g] < 0 ? -1 : count++;
+                    index[g] = moving[g] ? count++ : -1;
                 }
                 if (count == 0) {
                     accepted = true;
@@ -142,7 +143,7 @@ public final class LevelFit {
                         }
                     }
                 }
-                accepted = !refuseBadMoves(b, poses, before, pos, group, unknown, diag);
+                accepted = !refuseBadMoves(b, poses, before, pos, group, moving, diag);
             }
             if (!accepted) {
                 System.arraycopy(before, 0, pos, 0, pos.length);
@@ -164,16 +165,7 @@ public final class LevelFit {
         int nv = b.vertexCount();
         float[] oldPos = b.positionsView();
         float[] oldNormals = b.normalsView();
-        int[] smooth = new int[nv];
-        Map<List<Integer>, Integer> seen = new HashMap<>();
-        for (int v = 0; v < nv; v++) {
-            List<Integer> key = new ArrayList<>();
-            for (int k = 0; k < 3; k++) {
-                key.add(Float.floatToIntBits(oldPos[3 * v + k]));
-                key.add(Float.floatToIntBits(oldNormals[3 * v + k]));
-            }
-            smooth[v] = seen.computeIfAbsent(key, x -> seen.size());
-        }
+        int[] smooth = sameBits(nv, oldPos, oldNormals);
         float[] zero = new float[3 * nv];
         float[] neutral = normals(b, pos, zero, smooth, oldNormals);
         List<MorphTarget> targets = new ArrayList<>();
@@ -303,22 +295,21 @@ public final class LevelFit {
         return out;
     }
 
-    /** Vertices at one position (bit for bit) in one group; groups numbered from 0. */
-    private static int[] groups(float[] pos, int nv) {
+    /**
+     * Vertices whose three floats in every array are the same bits share a group; groups numbered
+     * from 0 in order of first appearance.
+     */
+    private static int[] sameBits(int nv, float[]... arrays) {
         int[] group = new int[nv];
         Map<List<Integer>, Integer> seen = new HashMap<>();
         for (int v = 0; v < nv; v++) {
-            List<Integer> key =
-                    Arrays.asList(
-                            Float.floatToIntBits(pos[3 * v]),
-                            Float.floatToIntBits(pos[3 * v + 1]),
-                            Float.floatToIntBits(pos[3 * v + 2]));
-            Integer g = seen.get(key);
-            if (g == null) {
-                g = seen.size();
-                seen.put(key, g);
+            List<Integer> key = new ArrayList<>();
+            for (float[] a : arrays) {
+                for (int k = 0; k < 3; k++) {
+                    key.add(Float.floatToIntBits(a[3 * v + k]));
+                }
             }
-            group[v] = g;
+            group[v] = seen.computeIfAbsent(key, x -> seen.size());
         }
         return group;
     }
@@ -407,16 +398,17 @@ public final class LevelFit {
             float[] before,
             float[] after,
             int[] group,
-            int[] unknown,
+            boolean[] moving,
             double diag) {
         boolean refused = false;
-        double minArea2 = 4e-20 * diag * diag * diag * diag; // the levels' test: |n| > 2e-10 d²
+        // twice the levels' test's smallest cross product, 2e-10 d² (squared: 16e-20 d⁴)
+        double minCross2 = 16e-20 * diag * diag * diag * diag;
         for (MeshPart part : b.parts()) {
             for (int t = 0; t < part.triangleCount(); t++) {
                 int[] c = {part.index(3 * t), part.index(3 * t + 1), part.index(3 * t + 2)};
                 boolean moved = false;
                 for (int v : c) {
-                    moved |= unknown[group[v]] >= 0;
+                    moved |= moving[group[v]];
                 }
                 if (!moved) {
                     continue;
@@ -433,12 +425,10 @@ public final class LevelFit {
                         }
                     }
                     double area2 = na[0] * na[0] + na[1] * na[1] + na[2] * na[2];
-                    if (area2 <= minArea2 * 4 || (agreeBefore > 0 && agreeAfter <= 0)) {
+                    if (area2 <= minCross2 || (agreeBefore > 0 && agreeAfter <= 0)) {
                         for (int v : c) {
-                            if (unknown[group[v]] >= 0) {
-                                unknown[group[v]] = -1;
-                                refused = true;
-                            }
+                            refused |= moving[group[v]];
+                            moving[group[v]] = false;
                         }
                         break;
                     }
@@ -479,6 +469,7 @@ public final class LevelFit {
     /** A level part with the full part of its name: samples of both, per pose. */
     private static final class Part {
         private final MeshPart level;
+        private final int[] tris; // the level part's triangles
         private final int[] fullTriangles;
         private final List<Pose> poses;
         private final List<MeshDistance.TriangleGrid> fullGrids = new ArrayList<>();
@@ -488,15 +479,12 @@ public final class LevelFit {
         private int[][] onLevel; // per pose and full sample: the level triangle it projects to
         private double[][] onLevelWeights; // ... and the weights of its corners
         private double[][] onFull; // per pose and level sample: its closest point on the full part
-        private int projectedTriangles;
 
         Part(MeshPart level, MeshPart full, List<Pose> poses) {
             this.level = level;
             this.poses = poses;
-            this.fullTriangles = new int[full.indexCount()];
-            for (int i = 0; i < fullTriangles.length; i++) {
-                fullTriangles[i] = full.index(i);
-            }
+            this.tris = indices(level);
+            this.fullTriangles = indices(full);
             for (Pose p : poses) {
                 fullGrids.add(new MeshDistance.TriangleGrid(p.full, fullTriangles));
             }
@@ -556,8 +544,6 @@ public final class LevelFit {
          * of the level's to its closest point on the full part.
          */
         void project(float[] pos) {
-            int nt = level.triangleCount();
-            int[] tris = triangles();
             double[] bary = new double[3];
             int poseCount = poses.size();
             onLevel = new int[poseCount][];
@@ -601,7 +587,6 @@ public final class LevelFit {
                 }
                 onFull[pi] = q;
             }
-            this.projectedTriangles = nt;
         }
 
         /**
@@ -609,15 +594,12 @@ public final class LevelFit {
          * springs to the equations.
          */
         void accumulate(float[] pos, NormalEquations eq) {
-            int nt = projectedTriangles;
-            int[] tris = triangles();
-            double[] w = new double[3];
-            int[] c = new int[3];
+            int nt = level.triangleCount();
             int samples = 0;
             for (int pi = 0; pi < poses.size(); pi++) {
                 Pose p = poses.get(pi);
-                add(tris, onLevel[pi], onLevelWeights[pi], fullSamples[pi], p, pos, eq);
-                add(tris, levelTriangle, levelBary, onFull[pi], p, pos, eq);
+                add(onLevel[pi], onLevelWeights[pi], fullSamples[pi], p, pos, eq);
+                add(levelTriangle, levelBary, onFull[pi], p, pos, eq);
                 samples += onLevel[pi].length + levelTriangle.length;
             }
             double spring = SPRING * samples / Math.max(nt, 1);
@@ -629,14 +611,8 @@ public final class LevelFit {
         }
 
         /** Sample i: corners of level triangle triangle[i], weights w[3i..], target q[3i..]. */
-        private static void add(
-                int[] tris,
-                int[] triangle,
-                double[] w,
-                double[] q,
-                Pose p,
-                float[] pos,
-                NormalEquations eq) {
+        private void add(
+                int[] triangle, double[] w, double[] q, Pose p, float[] pos, NormalEquations eq) {
             int[] c = new int[3];
             double[] wi = new double[3];
             for (int i = 0; i < triangle.length; i++) {
@@ -648,12 +624,12 @@ public final class LevelFit {
             }
         }
 
-        private int[] triangles() {
-            int[] tris = new int[level.indexCount()];
-            for (int i = 0; i < tris.length; i++) {
-                tris[i] = level.index(i);
+        private static int[] indices(MeshPart part) {
+            int[] out = new int[part.indexCount()];
+            for (int i = 0; i < out.length; i++) {
+                out[i] = part.index(i);
             }
-            return tris;
+            return out;
         }
 
         private static double[] uniform(Random random) {

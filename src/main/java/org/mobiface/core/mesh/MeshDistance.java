@@ -419,13 +419,13 @@ public final class MeshDistance {
         double d2 = acx * apx + acy * apy + acz * apz;
         double qx, qy, qz;
         if (d1 <= 0 && d2 <= 0) {
-            return corner(out, 1, 0, sq(px - ax, py - ay, pz - az));
+            return weights(out, 1, 0, sq(px - ax, py - ay, pz - az));
         }
         double bpx = px - bx, bpy = py - by, bpz = pz - bz;
         double d3 = abx * bpx + aby * bpy + abz * bpz;
         double d4 = acx * bpx + acy * bpy + acz * bpz;
         if (d3 >= 0 && d4 <= d3) {
-            return corner(out, 0, 1, sq(px - bx, py - by, pz - bz));
+            return weights(out, 0, 1, sq(px - bx, py - by, pz - bz));
         }
         double vc = d1 * d4 - d3 * d2;
         if (vc <= 0 && d1 >= 0 && d3 <= 0) {
@@ -433,13 +433,13 @@ public final class MeshDistance {
             qx = ax + v * abx;
             qy = ay + v * aby;
             qz = az + v * abz;
-            return corner(out, 1 - v, v, sq(px - qx, py - qy, pz - qz));
+            return weights(out, 1 - v, v, sq(px - qx, py - qy, pz - qz));
         }
         double cpx = px - cx, cpy = py - cy, cpz = pz - cz;
         double d5 = abx * cpx + aby * cpy + abz * cpz;
         double d6 = acx * cpx + acy * cpy + acz * cpz;
         if (d6 >= 0 && d5 <= d6) {
-            return corner(out, 0, 0, sq(px - cx, py - cy, pz - cz));
+            return weights(out, 0, 0, sq(px - cx, py - cy, pz - cz));
         }
         double vb = d5 * d2 - d1 * d6;
         if (vb <= 0 && d2 >= 0 && d6 <= 0) {
@@ -447,7 +447,7 @@ public final class MeshDistance {
             qx = ax + w * acx;
             qy = ay + w * acy;
             qz = az + w * acz;
-            return corner(out, 1 - w, 0, sq(px - qx, py - qy, pz - qz));
+            return weights(out, 1 - w, 0, sq(px - qx, py - qy, pz - qz));
         }
         double va = d3 * d6 - d5 * d4;
         if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
@@ -455,7 +455,7 @@ public final class MeshDistance {
             qx = bx + w * (cx - bx);
             qy = by + w * (cy - by);
             qz = bz + w * (cz - bz);
-            return corner(out, 0, 1 - w, sq(px - qx, py - qy, pz - qz));
+            return weights(out, 0, 1 - w, sq(px - qx, py - qy, pz - qz));
         }
         double denom = va + vb + vc;
         if (!(denom > 0)) {
@@ -464,17 +464,17 @@ public final class MeshDistance {
             double db = sq(px - bx, py - by, pz - bz);
             double dc = sq(px - cx, py - cy, pz - cz);
             double best = Math.min(da, Math.min(db, dc));
-            return corner(out, best == da ? 1 : 0, best == da || best != db ? 0 : 1, best);
+            return weights(out, best == da ? 1 : 0, best == da || best != db ? 0 : 1, best);
         }
         double v = vb / denom, w = vc / denom;
         qx = ax + abx * v + acx * w;
         qy = ay + aby * v + acy * w;
         qz = az + abz * v + acz * w;
-        return corner(out, 1 - v - w, v, sq(px - qx, py - qy, pz - qz));
+        return weights(out, 1 - v - w, v, sq(px - qx, py - qy, pz - qz));
     }
 
     /** Writes the barycentric weights (wa, wb, 1 - wa - wb) to out, if any; returns d2. */
-    private static double corner(double[] out, double wa, double wb, double d2) {
+    private static double weights(double[] out, double wa, double wb, double d2) {
         if (out != null) {
             out[0] = wa;
             out[1] = wb;

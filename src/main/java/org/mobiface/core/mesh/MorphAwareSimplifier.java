@@ -291,8 +291,9 @@ public final class MorphAwareSimplifier {
 
             /**
              * After the collapses, move the result's vertices toward the input's surface in every
-             * pose ({@link LevelFit}: the connectivity, texture coordinates and deltas stay; locked
-             * vertices, feature points, closures and contacts do not move). Off by default.
+             * pose ({@link LevelFit}: the connectivity, texture coordinates and position deltas
+             * stay, the normals are recomputed; locked vertices, feature points, closures and
+             * contacts do not move). Off by default.
              */
             public Builder fitPositions(boolean on) {
                 this.fitPositions = on;
@@ -361,11 +362,11 @@ public final class MorphAwareSimplifier {
         private final int nonManifoldEdgeCount;
         private final double largestCollapseError;
         private final String note;
-        private final boolean[] kept;
+        private final boolean[] locked; // per new vertex: locked or partnered, so a fit keeps it
 
         Result(
                 MorphMesh mesh,
-                boolean[] kept,
+                boolean[] locked,
                 int[] vertexMap,
                 int targetTriangles,
                 boolean reachedTarget,
@@ -374,7 +375,7 @@ public final class MorphAwareSimplifier {
                 double largestCollapseError,
                 String note) {
             this.mesh = mesh;
-            this.kept = kept;
+            this.locked = locked;
             this.vertexMap = vertexMap;
             this.targetTriangles = targetTriangles;
             this.reachedTarget = reachedTarget;
@@ -394,7 +395,7 @@ public final class MorphAwareSimplifier {
          * where they are. {@code input} is the model this result was simplified from.
          */
         public Result fit(MorphMesh input, int... alsoFixed) {
-            boolean[] fixed = Arrays.copyOf(kept, mesh.base().vertexCount());
+            boolean[] fixed = Arrays.copyOf(locked, mesh.base().vertexCount());
             for (int v : alsoFixed) {
                 fixed[v] = true;
             }
@@ -407,7 +408,7 @@ public final class MorphAwareSimplifier {
             }
             return new Result(
                     LevelFit.fit(input, mesh, fixed, origin),
-                    kept,
+                    locked,
                     vertexMap,
                     targetTriangles,
                     reachedTarget,
@@ -565,7 +566,7 @@ public final class MorphAwareSimplifier {
         Result result =
                 new Result(
                         reduced,
-                        keptLocks(connectivity, kinds, kept.newIndex),
+                        keptLocks(connectivity, kinds, kept.oldOfNew),
                         kept.newIndex,
                         options.targetTriangles,
                         Math.abs(triangles - options.targetTriangles) <= tolerance,
@@ -2664,17 +2665,11 @@ public final class MorphAwareSimplifier {
     }
 
     /** Per new vertex, whether its position vertex is locked or has a closure partner. */
-    private static boolean[] keptLocks(Connectivity mesh, VertexKinds kinds, int[] newIndex) {
-        int n = 0;
-        for (int i : newIndex) {
-            n = Math.max(n, i + 1);
-        }
-        boolean[] out = new boolean[n];
-        for (int old = 0; old < newIndex.length; old++) {
-            int r = mesh.rep[old];
-            if (newIndex[old] >= 0 && (kinds.lock[r] != 0 || kinds.partner[r] >= 0)) {
-                out[newIndex[old]] = true;
-            }
+    private static boolean[] keptLocks(Connectivity mesh, VertexKinds kinds, int[] oldOfNew) {
+        boolean[] out = new boolean[oldOfNew.length];
+        for (int k = 0; k < out.length; k++) {
+            int r = mesh.rep[oldOfNew[k]];
+            out[k] = kinds.lock[r] != 0 || kinds.partner[r] >= 0;
         }
         return out;
     }
