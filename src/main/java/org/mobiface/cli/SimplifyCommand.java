@@ -134,6 +134,15 @@ final class SimplifyCommand implements Callable<Integer> {
     boolean fit;
 
     @Option(
+            names = "--swap",
+            description =
+                    "After simplifying (and fitting), swap each quad's diagonal where the other"
+                            + " one follows the model's surface more closely in every pose (in the"
+                            + " neutral with --target-blind); vertices, textures and deltas stay"
+                            + " (docs/simplification.md).")
+    boolean swap;
+
+    @Option(
             names = {"-q", "--quiet"},
             description = "No messages on stderr, only errors.")
     boolean quiet;
@@ -203,6 +212,7 @@ final class SimplifyCommand implements Callable<Integer> {
             g.writeNumberField("samples", samples);
             g.writeBooleanField("interiorError", interior);
             g.writeBooleanField("fit", fit);
+            g.writeBooleanField("swap", swap);
             g.writeArrayFieldStart("placedParts");
             for (String part : placed) {
                 g.writeString(part);
@@ -222,9 +232,13 @@ final class SimplifyCommand implements Callable<Integer> {
                                                 .optimalPlacement(placed)
                                                 .interiorError(interior)
                                                 .fitPositions(fit)
+                                                .swapEdges(swap)
                                                 .build());
                 if (fit && isDefault) {
                     r = HeadLevels.fitted(full, r);
+                }
+                if (swap && isDefault) {
+                    r = r.swap(full, !targetBlind);
                 }
                 MorphMesh level = isDefault ? HeadLevels.tuckEyes(r.mesh()) : r.mesh();
                 double seconds = (System.nanoTime() - t0) / 1e9;

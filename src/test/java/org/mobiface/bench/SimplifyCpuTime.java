@@ -3,6 +3,7 @@ package org.mobiface.bench;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.util.Arrays;
+import java.util.List;
 import java.util.Locale;
 import org.mobiface.core.head.DefaultHead;
 import org.mobiface.core.head.HeadLevels;
@@ -16,10 +17,11 @@ import org.mobiface.core.mesh.MorphMesh;
  * does.
  *
  * <p>Usage (test scope): {@code SimplifyCpuTime [triangles] [runs] [PART,PART... | -] [interior | -
- * ] [fit]} (default 922, 12, no placement, no interior error, no fit): the third argument is the
- * parts to place ({@code simplify --place}), the fourth {@code interior} for {@code simplify
- * --interior}, the fifth {@code fit} for {@code simplify --fit} ({@link HeadLevels#fitted}, timed
- * with the simplification).
+ * ] [fit | swap | fit,swap]} (default 922, 12, no placement, no interior error, no fit or swap):
+ * the third argument is the parts to place ({@code simplify --place}), the fourth {@code interior}
+ * for {@code simplify --interior}, the fifth {@code fit} for {@code simplify --fit} ({@link
+ * HeadLevels#fitted}) and {@code swap} for {@code simplify --swap} (after the fit, as the command
+ * does), timed with the simplification.
  */
 public final class SimplifyCpuTime {
     private SimplifyCpuTime() {}
@@ -30,7 +32,9 @@ public final class SimplifyCpuTime {
         String[] placed =
                 args.length > 2 && !args[2].equals("-") ? args[2].split(",") : new String[0];
         boolean interior = args.length > 3 && args[3].equals("interior");
-        boolean fit = args.length > 4 && args[4].equals("fit");
+        List<String> after = args.length > 4 ? List.of(args[4].split(",")) : List.of();
+        boolean fit = after.contains("fit");
+        boolean swap = after.contains("swap");
         MorphMesh master = DefaultHead.generate();
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         double[] ms = new double[runs];
@@ -38,7 +42,10 @@ public final class SimplifyCpuTime {
             long t = mx.getCurrentThreadCpuTime();
             var r = HeadLevels.simplify(master, triangles, true, interior, placed);
             if (fit) {
-                HeadLevels.fitted(master, r);
+                r = HeadLevels.fitted(master, r);
+            }
+            if (swap) {
+                r.swap(master, true);
             }
             ms[i] = (mx.getCurrentThreadCpuTime() - t) / 1e6;
         }

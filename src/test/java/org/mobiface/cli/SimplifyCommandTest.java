@@ -112,14 +112,9 @@ class SimplifyCommandTest {
         assertTrue(Files.isRegularFile(out.resolve("sheet-40.mfm")));
     }
 
-    /**
-     * --fit moves the level's vertices toward the model's surface: on a dome, reported, with a
-     * lower RMS distance than the same level unfitted.
-     */
-    @Test
-    void fitIsReportedAndBringsTheLevelCloser() throws Exception {
+    /** The vertices of a dome of height 3 over the (n + 1)² grid points of {@link #grid}. */
+    private static String dome(int n) {
         StringBuilder dome = new StringBuilder();
-        int n = 12;
         for (int y = 0; y <= n; y++) {
             for (int x = 0; x <= n; x++) {
                 double z = 3 * Math.sin(Math.PI * x / n) * Math.sin(Math.PI * y / n);
@@ -127,21 +122,50 @@ class SimplifyCommandTest {
                 dome.append('\n');
             }
         }
-        Path model = obj("dome.obj", dome + grid(n, "").replaceAll("(?m)^v .*\n", ""));
-        JsonNode[] reports = new JsonNode[2];
-        for (int i = 0; i < 2; i++) {
-            Path out = dir.resolve(i == 0 ? "unfitted" : "fitted");
-            CliProcess r = i == 0 ? simplifyTo40(model, out) : simplifyTo40(model, out, "--fit");
-            assertEquals(0, r.exitCode, r.stderr);
-            reports[i] = new ObjectMapper().readTree(out.resolve("report.json").toFile());
-            assertEquals(i == 1, reports[i].get("fit").asBoolean());
-            assertEquals(40, reports[i].get("levels").get(0).get("triangles").asInt());
-        }
-        double before =
-                reports[0].get("levels").get(0).get("poses").get(0).get("rmsPercent").asDouble();
-        double after =
-                reports[1].get("levels").get(0).get("poses").get(0).get("rmsPercent").asDouble();
+        return dome.toString();
+    }
+
+    /**
+     * --fit moves the level's vertices toward the model's surface: on a dome, reported, with a
+     * lower RMS distance than the same level unfitted.
+     */
+    @Test
+    void fitIsReportedAndBringsTheLevelCloser() throws Exception {
+        JsonNode[] levels = domeWithAndWithout("--fit", "fit");
+        double before = levels[0].get("poses").get(0).get("rmsPercent").asDouble();
+        double after = levels[1].get("poses").get(0).get("rmsPercent").asDouble();
         assertTrue(after < 0.8 * before, "RMS " + before + " -> " + after);
+    }
+
+    /**
+     * --swap turns the diagonals of the level's quads to follow the model's surface: on the dome,
+     * reported, and the level's worst distance is lower than without.
+     */
+    @Test
+    void swapIsReportedAndBringsTheLevelCloser() throws Exception {
+        JsonNode[] levels = domeWithAndWithout("--swap", "swap");
+        double before = levels[0].get("worstHausdorffPercent").asDouble();
+        double after = levels[1].get("worstHausdorffPercent").asDouble();
+        assertTrue(after < before, "worst " + before + " -> " + after);
+    }
+
+    /**
+     * The dome simplified to 40 triangles without and with {@code flag}: each report's level, the
+     * report's {@code field} saying whether the flag was on.
+     */
+    private JsonNode[] domeWithAndWithout(String flag, String field) throws Exception {
+        Path model = obj("dome.obj", dome(12) + grid(12, "").replaceAll("(?m)^v .*\n", ""));
+        JsonNode[] levels = new JsonNode[2];
+        for (int i = 0; i < 2; i++) {
+            Path out = dir.resolve(field + i);
+            CliProcess r = i == 0 ? simplifyTo40(model, out) : simplifyTo40(model, out, flag);
+            assertEquals(0, r.exitCode, r.stderr);
+            JsonNode report = new ObjectMapper().readTree(out.resolve("report.json").toFile());
+            assertEquals(i == 1, report.get(field).asBoolean());
+            levels[i] = report.get("levels").get(0);
+            assertEquals(40, levels[i].get("triangles").asInt());
+        }
+        return levels;
     }
 
     @Test

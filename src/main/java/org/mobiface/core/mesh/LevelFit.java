@@ -150,7 +150,7 @@ public final class LevelFit {
                 break;
             }
         }
-        return withNormals(level, pos);
+        return withNormals(level, pos, level.base().parts());
     }
 
     /**
@@ -158,16 +158,17 @@ public final class LevelFit {
      * level's (area-weighted per pose from its triangles, one normal for the vertices that shared
      * one before: the wedges of a position the simplifier smoothed together) and each target's
      * normal deltas against the new neutral normals, listing the vertices it moves or whose normal
-     * it changes by more than 1e-6. Position deltas are kept.
+     * it changes by more than 1e-6. Position deltas are kept; the triangles are {@code parts} (the
+     * level's own, or the same parts with swapped diagonals: {@link EdgeSwap}).
      */
-    private static MorphMesh withNormals(MorphMesh level, float[] pos) {
+    static MorphMesh withNormals(MorphMesh level, float[] pos, List<MeshPart> parts) {
         Mesh b = level.base();
         int nv = b.vertexCount();
         float[] oldPos = b.positionsView();
         float[] oldNormals = b.normalsView();
         int[] smooth = sameBits(nv, oldPos, oldNormals);
         float[] zero = new float[3 * nv];
-        float[] neutral = normals(b, pos, zero, smooth, oldNormals);
+        float[] neutral = normals(parts, pos, zero, smooth, oldNormals);
         List<MorphTarget> targets = new ArrayList<>();
         for (MorphTarget t : level.targets()) {
             float[] delta = new float[3 * nv];
@@ -178,7 +179,7 @@ public final class LevelFit {
                 listed[tv[i]] = true;
                 System.arraycopy(pd, 3 * i, delta, 3 * tv[i], 3);
             }
-            float[] posed = normals(b, pos, delta, smooth, oldNormals);
+            float[] posed = normals(parts, pos, delta, smooth, oldNormals);
             List<Integer> verts = new ArrayList<>();
             for (int v = 0; v < nv; v++) {
                 boolean moved = false;
@@ -206,7 +207,7 @@ public final class LevelFit {
                         pos,
                         neutral,
                         b.texCoords(),
-                        b.parts(),
+                        parts,
                         new ArrayList<>(b.materials().values()),
                         new ArrayList<>(b.textures().values()));
         return new MorphMesh(fitted, targets, new ArrayList<>(level.featurePoints().values()));
@@ -214,10 +215,10 @@ public final class LevelFit {
 
     /** Area-weighted normals of pos + delta, summed over each smoothing group; else fallback. */
     private static float[] normals(
-            Mesh b, float[] pos, float[] delta, int[] smooth, float[] fallback) {
-        int nv = b.vertexCount();
+            List<MeshPart> parts, float[] pos, float[] delta, int[] smooth, float[] fallback) {
+        int nv = pos.length / 3;
         double[] acc = new double[3 * nv];
-        for (MeshPart part : b.parts()) {
+        for (MeshPart part : parts) {
             for (int i = 0; i < part.indexCount(); i += 3) {
                 int[] c = {part.index(i), part.index(i + 1), part.index(i + 2)};
                 double[] n = cross(pos, delta, c);
@@ -241,7 +242,7 @@ public final class LevelFit {
     }
 
     /** The neutral and every level target the full model also has, as dense delta arrays. */
-    private static List<Pose> poses(MorphMesh full, MorphMesh level, int[] origin) {
+    static List<Pose> poses(MorphMesh full, MorphMesh level, int[] origin) {
         List<Pose> out = new ArrayList<>();
         int nv = level.base().vertexCount();
         float[] levelNormals = level.base().normalsView();
@@ -299,7 +300,7 @@ public final class LevelFit {
      * Vertices whose three floats in every array are the same bits share a group; groups numbered
      * from 0 in order of first appearance.
      */
-    private static int[] sameBits(int nv, float[]... arrays) {
+    static int[] sameBits(int nv, float[]... arrays) {
         int[] group = new int[nv];
         Map<List<Integer>, Integer> seen = new HashMap<>();
         for (int v = 0; v < nv; v++) {
@@ -454,7 +455,7 @@ public final class LevelFit {
      * One pose: the full model's positions in it, the level's deltas (dense) and the normals a
      * level triangle's facing is judged by.
      */
-    private static final class Pose {
+    static final class Pose {
         final float[] full;
         final float[] delta;
         final float[] normals;

@@ -375,22 +375,28 @@ public final class MeshDistance {
 
         /** {@link MeshDistance#closestPoint} for triangle t. */
         private double closestPoint(int t, double px, double py, double pz, double[] out) {
-            int ia = tris[3 * t], ib = tris[3 * t + 1], ic = tris[3 * t + 2];
             return MeshDistance.closestPoint(
-                    pos[3 * ia],
-                    pos[3 * ia + 1],
-                    pos[3 * ia + 2],
-                    pos[3 * ib],
-                    pos[3 * ib + 1],
-                    pos[3 * ib + 2],
-                    pos[3 * ic],
-                    pos[3 * ic + 1],
-                    pos[3 * ic + 2],
-                    px,
-                    py,
-                    pz,
-                    out);
+                    pos, tris[3 * t], tris[3 * t + 1], tris[3 * t + 2], px, py, pz, out);
         }
+    }
+
+    /** {@link #closestPoint} for the triangle of vertices ia, ib and ic of {@code pos}. */
+    static double closestPoint(
+            float[] pos, int ia, int ib, int ic, double px, double py, double pz, double[] out) {
+        return closestPoint(
+                pos[3 * ia],
+                pos[3 * ia + 1],
+                pos[3 * ia + 2],
+                pos[3 * ib],
+                pos[3 * ib + 1],
+                pos[3 * ib + 2],
+                pos[3 * ic],
+                pos[3 * ic + 1],
+                pos[3 * ic + 2],
+                px,
+                py,
+                pz,
+                out);
     }
 
     /**

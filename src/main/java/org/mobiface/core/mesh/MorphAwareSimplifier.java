@@ -124,6 +124,7 @@ public final class MorphAwareSimplifier {
         private final String[] placedParts;
         private final boolean interiorError;
         private final boolean fitPositions;
+        private final boolean swapEdges;
 
         private Options(Builder b) {
             this.targetTriangles = b.targetTriangles;
@@ -136,6 +137,7 @@ public final class MorphAwareSimplifier {
             this.placedParts = b.placedParts.clone();
             this.interiorError = b.interiorError;
             this.fitPositions = b.fitPositions;
+            this.swapEdges = b.swapEdges;
             this.weightedParts = b.weightedParts.toArray(new String[0]);
             this.partWeights = new double[weightedParts.length];
             for (int i = 0; i < partWeights.length; i++) {
@@ -185,6 +187,10 @@ public final class MorphAwareSimplifier {
             return fitPositions;
         }
 
+        public boolean swapEdges() {
+            return swapEdges;
+        }
+
         /** A copy. */
         public int[] lockedVertices() {
             return lockedVertices.clone();
@@ -215,6 +221,7 @@ public final class MorphAwareSimplifier {
             private String[] placedParts = new String[0];
             private boolean interiorError;
             private boolean fitPositions;
+            private boolean swapEdges;
             private final List<String> weightedParts = new ArrayList<>();
             private final List<Double> partWeights = new ArrayList<>();
 
@@ -297,6 +304,18 @@ public final class MorphAwareSimplifier {
              */
             public Builder fitPositions(boolean on) {
                 this.fitPositions = on;
+                return this;
+            }
+
+            /**
+             * After the collapses (and after a {@linkplain #fitPositions fit}), swap the diagonals
+             * of the result's quads where the other one follows the input's surface more closely in
+             * every pose ({@link EdgeSwap}; in the neutral only when {@link #morphAware} is off):
+             * vertices, texture coordinates, position deltas and each part's triangle count stay,
+             * the normals are recomputed. Off by default.
+             */
+            public Builder swapEdges(boolean on) {
+                this.swapEdges = on;
                 return this;
             }
 
@@ -399,6 +418,20 @@ public final class MorphAwareSimplifier {
             for (int v : alsoFixed) {
                 fixed[v] = true;
             }
+            return with(LevelFit.fit(input, mesh, fixed, origins()));
+        }
+
+        /**
+         * This result with its quads' diagonals swapped toward {@code input}'s surface ({@link
+         * EdgeSwap}), judged in every pose ({@code morphAware}) or in the neutral only. {@code
+         * input} is the model this result was simplified from.
+         */
+        public Result swap(MorphMesh input, boolean morphAware) {
+            return with(EdgeSwap.swap(input, mesh, morphAware, origins()));
+        }
+
+        /** Per new vertex, the first old vertex that maps to it (-1 for none). */
+        private int[] origins() {
             int[] origin = new int[mesh.base().vertexCount()];
             Arrays.fill(origin, -1);
             for (int old = 0; old < vertexMap.length; old++) {
@@ -406,8 +439,12 @@ public final class MorphAwareSimplifier {
                     origin[vertexMap[old]] = old;
                 }
             }
+            return origin;
+        }
+
+        private Result with(MorphMesh changed) {
             return new Result(
-                    LevelFit.fit(input, mesh, fixed, origin),
+                    changed,
                     locked,
                     vertexMap,
                     targetTriangles,
@@ -574,7 +611,10 @@ public final class MorphAwareSimplifier {
                         kinds.nonManifoldEdges,
                         collapses.largestError,
                         note);
-        return options.fitPositions ? result.fit(mesh) : result;
+        if (options.fitPositions) {
+            result = result.fit(mesh);
+        }
+        return options.swapEdges ? result.swap(mesh, options.morphAware) : result;
     }
 
     /**

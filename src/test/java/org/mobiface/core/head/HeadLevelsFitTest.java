@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.mesh.MorphAwareSimplifier;
 import org.mobiface.core.mesh.MorphMesh;
-import org.mobiface.core.mesh.PoseDistances;
 
 /**
  * The levels {@code simplify --fit} makes ({@link HeadLevels#fitted}, eyes tucked) pass every
@@ -18,31 +17,20 @@ class HeadLevelsFitTest extends LevelChecks {
         return HeadLevels.fitted(master, HeadLevels.simplify(master, n, morphAware));
     }
 
-    /**
-     * Measured as {@code simplify --report} measures (20,000 samples, seed 1): unfitted → fitted,
-     * 922 1.499 → 1.432 %, 552 2.151 → 1.784, 304 4.486 → 3.090, 193 7.290 → 5.695, 137 7.492 →
-     * 5.978. (At {@link #worstPose}'s 4,000 samples both 922 levels measure 1.41 %, the teeth's
+    /*
+     * Measured as simplify --report measures (reported: 20,000 samples, seed 1): unfitted →
+     * fitted, 922 1.499 → 1.432 %, 552 2.151 → 1.784, 304 4.486 → 3.090, 193 7.290 → 5.695, 137
+     * 7.492 → 5.978. (At worstPose's 4,000 samples both 922 levels measure 1.41 %, the teeth's
      * floor there.)
      */
-    private double reported(MorphMesh m) {
-        return PoseDistances.worstHausdorff(PoseDistances.measure(master, m, 20000, 1));
-    }
 
     @Test
     void fittingLowersTheWorstPoseAtEveryLevel() {
-        for (int i = 0; i < HeadLevels.PAPER_LEVELS.length; i++) {
-            int n = HeadLevels.PAPER_LEVELS[i];
-            double fitted = reported(meshes.get(i));
-            double plain =
-                    reported(HeadLevels.tuckEyes(HeadLevels.simplify(master, n, true).mesh()));
-            System.out.printf(
-                    java.util.Locale.ROOT,
-                    "HeadLevelsFitTest: %d triangles, worst-pose Hausdorff %.3f %% unfitted, %.3f %%"
-                            + " fitted%n",
-                    n,
-                    plain,
-                    fitted);
-            assertTrue(fitted < plain, n + ": unfitted " + plain + " %, fitted " + fitted + " %");
+        double[][] d = reportedAgainstShipped();
+        for (int i = 0; i < d.length; i++) {
+            assertTrue(
+                    d[i][1] < d[i][0],
+                    HeadLevels.PAPER_LEVELS[i] + ": " + d[i][0] + " %, fitted " + d[i][1]);
         }
     }
 }

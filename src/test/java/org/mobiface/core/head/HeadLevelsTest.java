@@ -1,7 +1,5 @@
 package org.mobiface.core.head;
 
-import static org.junit.jupiter.api.Assertions.assertTrue;
-
 import org.junit.jupiter.api.Test;
 import org.mobiface.core.mesh.MorphAwareSimplifier;
 import org.mobiface.core.mesh.MorphMesh;
@@ -24,19 +22,6 @@ class HeadLevelsTest extends LevelChecks {
      */
     @Test
     void morphAwareBeatsTargetBlind() {
-        for (int i = 0; i < HeadLevels.PAPER_LEVELS.length; i++) {
-            int n = HeadLevels.PAPER_LEVELS[i];
-            double a = worstPose(meshes.get(i));
-            double b = worstPose(HeadLevels.tuckEyes(make(master, n, false).mesh()));
-            System.out.printf(
-                    java.util.Locale.ROOT,
-                    "HeadLevelsTest: %d triangles, worst-pose Hausdorff morph-aware %.3f %%,"
-                            + " target-blind %.3f %% of the diagonal, blind/aware %.2f%n",
-                    n,
-                    a,
-                    b,
-                    b / a);
-            assertTrue(a < b, n + ": morph-aware " + a + " % vs target-blind " + b + " %");
-        }
+        assertMorphAwareAhead(this::worstPose);
     }
 }

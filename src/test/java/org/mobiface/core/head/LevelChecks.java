@@ -21,9 +21,10 @@ import org.mobiface.core.mpeg4.MouthMetrics;
 
 /**
  * The quality bar of the default head's levels of detail (the simplification issue), for each way
- * of making them ({@link HeadLevelsTest}: as shipped; {@link HeadLevelsFitTest}: fitted): every
- * level keeps the closures and contacts animation needs, and no triangle degenerates or turns over
- * in any pose. The levels are made once per class.
+ * of making them ({@link HeadLevelsTest}: as shipped; {@link HeadLevelsFitTest}: fitted; {@link
+ * HeadLevelsSwapTest}: diagonals swapped; {@link HeadLevelsFitSwapTest}: both): every level keeps
+ * the closures and contacts animation needs, and no triangle degenerates or turns over in any pose.
+ * The levels are made once per class.
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 abstract class LevelChecks {
@@ -42,7 +43,60 @@ abstract class LevelChecks {
     }
 
     double worstPose(MorphMesh m, int samples) {
-        return PoseDistances.worstHausdorff(PoseDistances.measure(master, m, samples, 3));
+        return worstPose(m, samples, 3);
+    }
+
+    /** Worst-pose Hausdorff as {@code simplify --report} measures it (20,000 samples, seed 1). */
+    double reported(MorphMesh m) {
+        return worstPose(m, 20000, 1);
+    }
+
+    double worstPose(MorphMesh m, int samples, long seed) {
+        return PoseDistances.worstHausdorff(PoseDistances.measure(master, m, samples, seed));
+    }
+
+    /**
+     * Per level, the worst pose of the shipped level and of this class's, as the report measures
+     * them ({@link #reported}); both are printed.
+     */
+    double[][] reportedAgainstShipped() {
+        double[][] out = new double[HeadLevels.PAPER_LEVELS.length][];
+        for (int i = 0; i < out.length; i++) {
+            int n = HeadLevels.PAPER_LEVELS[i];
+            double shipped =
+                    reported(HeadLevels.tuckEyes(HeadLevels.simplify(master, n, true).mesh()));
+            out[i] = new double[] {shipped, reported(meshes.get(i))};
+            System.out.printf(
+                    java.util.Locale.ROOT,
+                    "%s: %d triangles, worst-pose Hausdorff %.3f %% shipped, %.3f %% here%n",
+                    getClass().getSimpleName(),
+                    n,
+                    out[i][0],
+                    out[i][1]);
+        }
+        return out;
+    }
+
+    /**
+     * At every level, the morph-aware level's worst pose (by {@code measure}) is below that of the
+     * target-blind level made the same way; every level's figures are printed.
+     */
+    void assertMorphAwareAhead(java.util.function.ToDoubleFunction<MorphMesh> measure) {
+        for (int i = 0; i < HeadLevels.PAPER_LEVELS.length; i++) {
+            int n = HeadLevels.PAPER_LEVELS[i];
+            double a = measure.applyAsDouble(meshes.get(i));
+            double b = measure.applyAsDouble(HeadLevels.tuckEyes(make(master, n, false).mesh()));
+            System.out.printf(
+                    java.util.Locale.ROOT,
+                    "%s: %d triangles, worst-pose Hausdorff morph-aware %.3f %%, target-blind %.3f"
+                            + " %% of the diagonal, blind/aware %.2f%n",
+                    getClass().getSimpleName(),
+                    n,
+                    a,
+                    b,
+                    b / a);
+            assertTrue(a < b, n + ": morph-aware " + a + " % vs target-blind " + b + " %");
+        }
     }
 
     @BeforeAll

@@ -25,19 +25,14 @@ import org.mobiface.core.mesh.MorphAwareSimplifier.Result;
 class LevelFitTest {
     static final int[] LEVELS = {600, 304};
     static ProceduralFace face;
-    static final Map<Integer, Result> plain = new HashMap<>();
+    static Map<Integer, Result> plain;
     static final Map<Integer, Result> fitted = new HashMap<>();
 
     @BeforeAll
     static void simplifyAndFit() {
         face = ProceduralFace.build();
-        for (int n : LEVELS) {
-            Result r =
-                    MorphAwareSimplifier.simplify(
-                            face.mesh, Options.builder().targetTriangles(n).build());
-            plain.put(n, r);
-            fitted.put(n, r.fit(face.mesh));
-        }
+        plain = face.levels(LEVELS);
+        plain.forEach((n, r) -> fitted.put(n, r.fit(face.mesh)));
     }
 
     private static List<PoseDistances.Pose> measure(Result r) {

@@ -96,6 +96,19 @@ final class ProceduralFace {
         return -1;
     }
 
+    /** This face simplified to each count with the default options, by count. */
+    java.util.Map<Integer, MorphAwareSimplifier.Result> levels(int... counts) {
+        java.util.Map<Integer, MorphAwareSimplifier.Result> out = new java.util.TreeMap<>();
+        for (int n : counts) {
+            out.put(
+                    n,
+                    MorphAwareSimplifier.simplify(
+                            mesh,
+                            MorphAwareSimplifier.Options.builder().targetTriangles(n).build()));
+        }
+        return out;
+    }
+
     /** The default test face: about 10k triangles, three parts, 26 targets. */
     static ProceduralFace build() {
         return build(MOUTH_GAP);
