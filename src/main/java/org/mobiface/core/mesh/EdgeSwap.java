@@ -20,10 +20,10 @@ import java.util.Objects;
  * wrinkles it) cuts under the surface where the other one would lie on it. For each interior edge
  * whose two triangles lie in one part and share its vertices (not a texture seam), the error of the
  * quad is the largest squared distance, over the poses, of points of its two triangles to the full
- * surface in that pose and of the full model's vertices the quad covers to its two triangles; the
- * swap is made where the other diagonal lowers it by more than 2 %, worst quads first, in passes
- * until none is left. A pose that moves none of the quad's corners and none of the full vertices it
- * covers counts as the neutral.
+ * surface in that pose and of the full model's vertices nearest the quad in that pose to the level
+ * (the quad's triangles and those around it); the swap is made where the other diagonal lowers it
+ * by more than 2 %, worst quads first, in passes until none is left. A pose that moves none of the
+ * quad's corners and none of those full vertices counts as the neutral.
  *
  * <p>A swap is refused where a new triangle would be degenerate or face away from the full model's
  * normals at its corners' origins in any pose (the simplifier's and the levels' test), where its
