@@ -37,22 +37,16 @@ public final class EdgeSwap {
     /** Passes over the edges at most. */
     static final int PASSES = 8;
 
-    /** Barycentric weights of the points of a triangle measured against the full surface. */
+    /** Barycentric weights of a triangle's inner points, measured against the full surface. */
     private static final double[][] POINTS = {
         {1 / 3.0, 1 / 3.0, 1 / 3.0},
-        {0.5, 0.5, 0},
-        {0, 0.5, 0.5},
-        {0.5, 0, 0.5},
         {4 / 6.0, 1 / 6.0, 1 / 6.0},
         {1 / 6.0, 4 / 6.0, 1 / 6.0},
-        {1 / 6.0, 1 / 6.0, 4 / 6.0},
-        {0.75, 0.25, 0},
-        {0.25, 0.75, 0},
-        {0, 0.75, 0.25},
-        {0, 0.25, 0.75},
-        {0.25, 0, 0.75},
-        {0.75, 0, 0.25}
+        {1 / 6.0, 1 / 6.0, 4 / 6.0}
     };
+
+    /** Where along the diagonal it is measured too. */
+    private static final double[] ALONG = {0.25, 0.5, 0.75};
 
     private EdgeSwap() {}
 
@@ -224,7 +218,7 @@ public final class EdgeSwap {
             Integer[] order = new Integer[quads.size()];
             for (int i = 0; i < quads.size(); i++) {
                 int[] q = quads.get(i);
-                error[i] = quadError(q, q[0], q[1], q[2], q[1], q[0], q[3], Double.MAX_VALUE);
+                error[i] = quadError(q, false, Double.MAX_VALUE);
                 order[i] = i;
             }
             Arrays.sort(
@@ -247,7 +241,7 @@ public final class EdgeSwap {
                     continue;
                 }
                 double bound = GAIN * error[i];
-                if (!(quadError(q, a, d, c, d, bb, c, bound) < bound) || !valid(a, bb, c, d)) {
+                if (!(quadError(q, true, bound) < bound) || !valid(a, bb, c, d)) {
                     refused.put(quadKey(q), versions(q)); // stays so while t1 and t2 do
                     continue;
                 }
@@ -292,12 +286,18 @@ public final class EdgeSwap {
         }
 
         /**
-         * The quad's error with triangles (u0, u1, u2) and (w0, w1, w2): the largest squared
-         * distance over the poses of their points to the full surface and of the full vertices
-         * nearest the quad to the level (its two triangles and those around it); once it reaches
-         * {@code bound}, some value at or above it.
+         * The quad's error with its diagonal as it is ({@code swapped} false: triangles (a, b, c)
+         * and (b, a, d)) or swapped ((a, d, c) and (d, b, c)): the largest squared distance over
+         * the poses of the triangles' inner points and the diagonal's points to the full surface
+         * (the four outer edges are the same either way) and of the full vertices nearest the quad
+         * to the level (its two triangles and those around it); once it reaches {@code bound}, some
+         * value at or above it.
          */
-        double quadError(int[] q, int u0, int u1, int u2, int w0, int w1, int w2, double bound) {
+        double quadError(int[] q, boolean swapped, double bound) {
+            int a = q[0], bb = q[1], c = q[2], dd = q[3];
+            int u0 = a, u1 = swapped ? dd : bb, u2 = c;
+            int w0 = swapped ? dd : bb, w1 = swapped ? bb : a, w2 = swapped ? c : dd;
+            int e0 = swapped ? dd : a, e1 = swapped ? c : bb;
             int[] ring = ring(q);
             double worst = 0;
             for (int k = 0; k < errorPoses; k++) {
@@ -309,6 +309,12 @@ public final class EdgeSwap {
                 MeshDistance.TriangleGrid g = grid(k);
                 worst = Math.max(worst, pointsError(g, p, u0, u1, u2));
                 worst = Math.max(worst, pointsError(g, p, w0, w1, w2));
+                for (double t : ALONG) {
+                    double x = (1 - t) * p[3 * e0] + t * p[3 * e1];
+                    double y = (1 - t) * p[3 * e0 + 1] + t * p[3 * e1 + 1];
+                    double z = (1 - t) * p[3 * e0 + 2] + t * p[3 * e1 + 2];
+                    worst = Math.max(worst, g.distanceSquared(x, y, z));
+                }
                 float[] f = fullAt[k];
                 for (List<Integer> near : Arrays.asList(near1, near2)) {
                     for (int v : near) {
