@@ -120,8 +120,7 @@ public final class EdgeSwap {
             double diag = Math.max(full.base().boundsDiagonal(), 1e-30);
             // twice the levels' test's smallest cross product, 2e-10 d², squared (as LevelFit)
             minCross2 = 16e-20 * diag * diag * diag * diag;
-            float[] t = b.texCoordsView();
-            uv = t.length == 2 * nv ? t : null;
+            uv = b.texCoordsView(); // 2 per vertex, as Mesh requires
             group = LevelFit.sameBits(nv, base);
             tri = PoseDistances.triangles(b);
             partOf = new int[tri.length / 3];
@@ -420,24 +419,23 @@ public final class EdgeSwap {
                 }
             }
             // a texture triangle of no area (a model without texture coordinates) says nothing
-            double before = uv != null ? uvArea(a, bb, c) : 0;
+            double before = uvArea(a, bb, c);
             return before == 0
                     || (Math.signum(uvArea(a, d, c)) == Math.signum(before)
                             && Math.signum(uvArea(d, bb, c)) == Math.signum(before));
         }
 
         boolean faces(float[] p, float[] normals, int a, int bb, int c) {
-            double ux = p[3 * bb] - p[3 * a], uy = p[3 * bb + 1] - p[3 * a + 1];
-            double uz = p[3 * bb + 2] - p[3 * a + 2];
-            double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
-            double vz = p[3 * c + 2] - p[3 * a + 2];
-            double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-            if (nx * nx + ny * ny + nz * nz <= minCross2) {
+            double[] n = VertexNormals.cross(p, a, bb, c);
+            if (n[0] * n[0] + n[1] * n[1] + n[2] * n[2] <= minCross2) {
                 return false;
             }
             double agree = 0;
             for (int v : new int[] {a, bb, c}) {
-                agree += nx * normals[3 * v] + ny * normals[3 * v + 1] + nz * normals[3 * v + 2];
+                agree +=
+                        n[0] * normals[3 * v]
+                                + n[1] * normals[3 * v + 1]
+                                + n[2] * normals[3 * v + 2];
             }
             return agree > 0;
         }

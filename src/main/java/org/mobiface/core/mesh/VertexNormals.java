@@ -91,6 +91,18 @@ public final class VertexNormals {
         }
     }
 
+    /**
+     * The cross product (b - a) × (c - a) of triangle abc of {@code p} (3 floats per vertex), in
+     * double: twice its area along its normal.
+     */
+    public static double[] cross(float[] p, int a, int b, int c) {
+        double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
+        double uz = p[3 * b + 2] - p[3 * a + 2];
+        double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
+        double vz = p[3 * c + 2] - p[3 * a + 2];
+        return new double[] {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    }
+
     /** Scales every xyz triple to unit length; a zero or non-finite vector becomes +Z. */
     public static void normalise(float[] n) {
         for (int i = 0; i < n.length; i += 3) {

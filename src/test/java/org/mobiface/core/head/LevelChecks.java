@@ -16,6 +16,7 @@ import org.mobiface.core.mesh.MorphAwareSimplifier;
 import org.mobiface.core.mesh.MorphMesh;
 import org.mobiface.core.mesh.MorphTarget;
 import org.mobiface.core.mesh.PoseDistances;
+import org.mobiface.core.mesh.VertexNormals;
 import org.mobiface.core.mpeg4.Fapu;
 import org.mobiface.core.mpeg4.MouthMetrics;
 
@@ -217,7 +218,7 @@ abstract class LevelChecks {
                     for (int t = 0; t < part.triangleCount(); t++) {
                         int a = part.index(3 * t), b = part.index(3 * t + 1);
                         int c = part.index(3 * t + 2);
-                        double[] n = cross(p, a, b, c);
+                        double[] n = VertexNormals.cross(p, a, b, c);
                         double len = Math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
                         String where = r.triangleCount() + " triangles, pose " + pose;
                         assertTrue(len > 2e-10 * diag * diag, where + ": degenerate");
@@ -315,13 +316,5 @@ abstract class LevelChecks {
             }
         }
         return n;
-    }
-
-    private static double[] cross(float[] p, int a, int b, int c) {
-        double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
-        double uz = p[3 * b + 2] - p[3 * a + 2];
-        double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
-        double vz = p[3 * c + 2] - p[3 * a + 2];
-        return new double[] {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
     }
 }

@@ -405,7 +405,7 @@ class MorphAwareSimplifierTest {
                 float[] p = ProceduralFace.pose(r.mesh(), t);
                 for (int k = 0; k < tris.length; k += 3) {
                     int a = tris[k], b = tris[k + 1], c = tris[k + 2];
-                    double[] n = cross(p, a, b, c);
+                    double[] n = VertexNormals.cross(p, a, b, c);
                     double cx = (p[3 * a] + p[3 * b] + p[3 * c]) / 3;
                     double cy = (p[3 * a + 1] + p[3 * b + 1] + p[3 * c + 1]) / 3;
                     double cz = (p[3 * a + 2] + p[3 * b + 2] + p[3 * c + 2]) / 3;
@@ -413,14 +413,6 @@ class MorphAwareSimplifierTest {
                 }
             }
         }
-    }
-
-    private static double[] cross(float[] p, int a, int b, int c) {
-        double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1];
-        double uz = p[3 * b + 2] - p[3 * a + 2];
-        double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1];
-        double vz = p[3 * c + 2] - p[3 * a + 2];
-        return new double[] {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
     }
 
     @Test
