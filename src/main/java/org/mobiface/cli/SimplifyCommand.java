@@ -138,8 +138,9 @@ final class SimplifyCommand implements Callable<Integer> {
             description =
                     "After simplifying (and fitting), swap each quad's diagonal where the other"
                             + " one follows the model's surface more closely in every pose (in the"
-                            + " neutral with --target-blind); vertices, textures and deltas stay"
-                            + " (docs/simplification.md).")
+                            + " neutral with --target-blind) and the texture does not move;"
+                            + " vertices, texture coordinates and deltas stay. The default head's"
+                            + " shipped levels are made so (docs/simplification.md).")
     boolean swap;
 
     @Option(

@@ -168,9 +168,22 @@ public final class HeadLevels {
         return in;
     }
 
-    /** The level the shipped assets hold: {@link #simplify} with the eyeballs tucked in. */
+    /**
+     * A level as the shipped assets are made ({@code simplify --swap}): {@link #simplify}, then
+     * each quad's diagonal swapped where the other one follows the master more closely without
+     * moving the texture ({@link MorphAwareSimplifier.Result#swap}; judged in every pose when
+     * {@code morphAware}, else in the neutral). About 7 times the CPU of {@link #simplify} alone at
+     * 922 triangles (docs/simplification.md, "Swapping, measured"), spent once when the assets are
+     * built; tuck the eyes afterwards ({@link #tuckEyes}).
+     */
+    public static MorphAwareSimplifier.Result shipped(
+            MorphMesh master, int triangles, boolean morphAware) {
+        return simplify(master, triangles, morphAware).swap(master, morphAware);
+    }
+
+    /** The level the shipped assets hold: {@link #shipped} with the eyeballs tucked in. */
     public static MorphMesh level(MorphMesh master, int triangles) {
-        return tuckEyes(simplify(master, triangles, true).mesh());
+        return tuckEyes(shipped(master, triangles, true).mesh());
     }
 
     /**

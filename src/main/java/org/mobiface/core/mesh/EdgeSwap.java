@@ -2,10 +2,12 @@ package org.mobiface.core.mesh;
 
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Collections;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.TreeSet;
 
 /**
  * Swaps the diagonals of a level of detail's quads where the other diagonal follows the full
@@ -27,8 +29,15 @@ import java.util.Objects;
  *
  * <p>A swap is refused where a new triangle would be degenerate or face away from the full model's
  * normals at its corners' origins in any pose (the simplifier's and the levels' test), where its
- * texture triangle would turn over, or where the new edge already exists (also through a seam's
- * copies, so the surface stays manifold). Deterministic; stateless and thread-safe.
+ * texture triangle would turn over, where the new edge already exists (also through a seam's
+ * copies, so the surface stays manifold), or where it would move the texture: where the quad's
+ * texture deviation would rise. That is the largest distance, in the poses the error is judged in,
+ * between a full vertex of the part whose texture coordinates lie in the quad's texture footprint
+ * and the level's point at those coordinates (the texture deviation of J. Cohen, M. Olano, D.
+ * Manocha, "Appearance-preserving simplification", SIGGRAPH 1998). The diagonal decides how the
+ * texture is spread over a quad that is not flat, so a swap that follows the surface more closely
+ * can still bend a line painted across it (a brow on a coarse forehead). Deterministic; stateless
+ * and thread-safe.
  */
 public final class EdgeSwap {
     /** A swap must lower the quad's squared error below this fraction of what it was. */
@@ -80,6 +89,8 @@ public final class EdgeSwap {
         final int[] fullTris;
         final double minCross2;
         final float[] uv;
+        final float[] fullUv;
+        final UvGrid[] fullUvs; // per level part, the full part's vertices by texture coordinates
         final int[] group; // level vertices at one base position
         final int[] tri; // every level triangle, parts in order
         final int[] partOf;
@@ -121,6 +132,12 @@ public final class EdgeSwap {
             // twice the levels' test's smallest cross product, 2e-10 d², squared (as LevelFit)
             minCross2 = 16e-20 * diag * diag * diag * diag;
             uv = b.texCoordsView(); // 2 per vertex, as Mesh requires
+            fullUv = full.base().texCoordsView();
+            fullUvs = new UvGrid[b.parts().size()];
+            for (int p = 0; p < fullUvs.length; p++) {
+                MeshPart fp = full.base().part(b.parts().get(p).name());
+                fullUvs[p] = fp == null ? null : new UvGrid(fullUv, fp);
+            }
             group = LevelFit.sameBits(nv, base);
             tri = PoseDistances.triangles(b);
             partOf = new int[tri.length / 3];
@@ -240,7 +257,9 @@ public final class EdgeSwap {
                     continue;
                 }
                 double bound = GAIN * error[i];
-                if (!(quadError(q, true, bound) < bound) || !valid(a, bb, c, d)) {
+                if (!(quadError(q, true, bound) < bound)
+                        || !valid(a, bb, c, d)
+                        || movesTexture(q)) {
                     refused.put(quadKey(q), versions(q)); // stays so while t1 and t2 do
                     continue;
                 }
@@ -425,6 +444,97 @@ public final class EdgeSwap {
                             && Math.signum(uvArea(d, bb, c)) == Math.signum(before));
         }
 
+        /**
+         * Whether swapping quad q raises its texture deviation: the largest squared distance, over
+         * the error poses, between each full vertex of the part in the quad's texture footprint
+         * (and within the quad's size of it, so a mirrored half of the texture does not count) and
+         * the level's point at its texture coordinates, with the diagonal as it is and swapped.
+         */
+        boolean movesTexture(int[] q) {
+            UvGrid g = fullUvs[partOf[q[4]]];
+            if (g == null) {
+                return false;
+            }
+            int a = q[0], bb = q[1], c = q[2], d = q[3];
+            int[][] before = {{a, bb, c}, {bb, a, d}};
+            int[][] after = {{a, d, c}, {d, bb, c}};
+            float[] p0 = levelAt[0];
+            double size = 0; // the quad's largest squared corner distance, in the neutral
+            for (int i = 0; i < 4; i++) {
+                for (int j = i + 1; j < 4; j++) {
+                    double dd = 0;
+                    for (int e = 0; e < 3; e++) {
+                        double t = p0[3 * q[i] + e] - p0[3 * q[j] + e];
+                        dd += t * t;
+                    }
+                    size = Math.max(size, dd);
+                }
+            }
+            double worstBefore = 0, worstAfter = 0;
+            double[] w = new double[3];
+            for (int v : g.near(uv, q)) {
+                float[] f0 = fullAt[0];
+                double x0 = f0[3 * v], y0 = f0[3 * v + 1], z0 = f0[3 * v + 2];
+                double far =
+                        Math.min(
+                                distance2(p0, a, bb, c, x0, y0, z0),
+                                distance2(p0, bb, a, d, x0, y0, z0));
+                int[] in = inside(before, v, w);
+                if (far > size || in == null || w[0] < 0 || w[1] < 0 || w[2] < 0) {
+                    continue;
+                }
+                double[] wb = w.clone();
+                int[] out = inside(after, v, w);
+                if (out == null) {
+                    return true; // the new triangles would have no texture where the old one had
+                }
+                for (int k = 0; k < errorPoses; k++) {
+                    if (k > 0 && !fullMoves[k][v] && !moves(k, q, Collections.emptyList())) {
+                        continue;
+                    }
+                    worstBefore = Math.max(worstBefore, deviation(k, in, wb, v));
+                    worstAfter = Math.max(worstAfter, deviation(k, out, w, v));
+                }
+            }
+            return worstAfter > worstBefore;
+        }
+
+        /**
+         * Of two triangles, the one whose texture triangle holds full vertex v's coordinates most
+         * inside (its smallest weight the largest), its weights in w.
+         */
+        int[] inside(int[][] pair, int v, double[] w) {
+            int[] best = null;
+            double bestMin = Double.NEGATIVE_INFINITY;
+            double[] t = new double[3];
+            for (int[] tr : pair) {
+                if (!UvGrid.weights(uv, tr, fullUv[2 * v], fullUv[2 * v + 1], t)) {
+                    continue;
+                }
+                double m = Math.min(t[0], Math.min(t[1], t[2]));
+                if (m > bestMin) {
+                    bestMin = m;
+                    best = tr;
+                    System.arraycopy(t, 0, w, 0, 3);
+                }
+            }
+            return best;
+        }
+
+        /** Squared distance in pose k of full vertex v to the level's point at weights w of tr. */
+        double deviation(int k, int[] tr, double[] w, int v) {
+            float[] p = levelAt[k];
+            float[] f = fullAt[k];
+            double out = 0;
+            for (int e = 0; e < 3; e++) {
+                double at =
+                        w[0] * p[3 * tr[0] + e] + w[1] * p[3 * tr[1] + e] + w[2] * p[3 * tr[2] + e];
+                double dd = at - f[3 * v + e];
+                out += dd * dd;
+            }
+            return out;
+        }
+
         boolean faces(float[] p, float[] normals, int a, int bb, int c) {
             double[] n = VertexNormals.cross(p, a, bb, c);
             if (n[0] * n[0] + n[1] * n[1] + n[2] * n[2] <= minCross2) {
@@ -487,6 +597,105 @@ public final class EdgeSwap {
         static long key(int u, int v) {
             int lo = Math.min(u, v), hi = Math.max(u, v);
             return ((long) lo << 32) | (hi & 0xffffffffL);
+        }
+    }
+
+    /** The vertices of a part by texture coordinates: a uniform grid over their box. */
+    static final class UvGrid {
+        private final double minU, minV, cell;
+        private final int nu, nv;
+        private final int[][] cells;
+
+        UvGrid(float[] uv, MeshPart part) {
+            TreeSet<Integer> vs = new TreeSet<>();
+            for (int i = 0; i < part.indexCount(); i++) {
+                vs.add(part.index(i));
+            }
+            double u0 = Double.MAX_VALUE, v0 = Double.MAX_VALUE, u1 = -Double.MAX_VALUE;
+            double v1 = -Double.MAX_VALUE;
+            for (int v : vs) {
+                u0 = Math.min(u0, uv[2 * v]);
+                u1 = Math.max(u1, uv[2 * v]);
+                v0 = Math.min(v0, uv[2 * v + 1]);
+                v1 = Math.max(v1, uv[2 * v + 1]);
+            }
+            if (vs.isEmpty()) {
+                u0 = v0 = u1 = v1 = 0;
+            }
+            double extent = Math.max(Math.max(u1 - u0, v1 - v0), 1e-12);
+            int side = (int) Math.max(1, Math.min(1024, Math.ceil(Math.sqrt(vs.size()))));
+            cell = extent / side;
+            minU = u0;
+            minV = v0;
+            nu = (int) Math.min(side, Math.floor((u1 - u0) / cell)) + 1;
+            nv = (int) Math.min(side, Math.floor((v1 - v0) / cell)) + 1;
+            int[] count = new int[nu * nv];
+            for (int v : vs) {
+                count[index(uv[2 * v], uv[2 * v + 1])]++;
+            }
+            cells = new int[nu * nv][];
+            for (int i = 0; i < cells.length; i++) {
+                cells[i] = new int[count[i]];
+                count[i] = 0;
+            }
+            for (int v : vs) {
+                int i = index(uv[2 * v], uv[2 * v + 1]);
+                cells[i][count[i]++] = v;
+            }
+        }
+
+        private int column(double u) {
+            return (int) Math.max(0, Math.min(nu - 1, Math.floor((u - minU) / cell)));
+        }
+
+        private int row(double v) {
+            return (int) Math.max(0, Math.min(nv - 1, Math.floor((v - minV) / cell)));
+        }
+
+        private int index(double u, double v) {
+            return row(v) * nu + column(u);
+        }
+
+        /**
+         * The vertices in the box of the texture coordinates {@code levelUv} gives corners q[0..3].
+         */
+        List<Integer> near(float[] levelUv, int[] q) {
+            double u0 = Double.MAX_VALUE, v0 = Double.MAX_VALUE, u1 = -Double.MAX_VALUE;
+            double v1 = -Double.MAX_VALUE;
+            for (int i = 0; i < 4; i++) {
+                u0 = Math.min(u0, levelUv[2 * q[i]]);
+                u1 = Math.max(u1, levelUv[2 * q[i]]);
+                v0 = Math.min(v0, levelUv[2 * q[i] + 1]);
+                v1 = Math.max(v1, levelUv[2 * q[i] + 1]);
+            }
+            List<Integer> out = new ArrayList<>();
+            for (int r = row(v0); r <= row(v1); r++) {
+                for (int c = column(u0); c <= column(u1); c++) {
+                    for (int v : cells[r * nu + c]) {
+                        out.add(v);
+                    }
+                }
+            }
+            return out;
+        }
+
+        /**
+         * The barycentric weights of (u, v) in texture triangle tr of {@code uv}, into w; false
+         * where the triangle has no texture area.
+         */
+        static boolean weights(float[] uv, int[] tr, double u, double v, double[] w) {
+            double ax = uv[2 * tr[0]], ay = uv[2 * tr[0] + 1];
+            double bx = uv[2 * tr[1]] - ax, by = uv[2 * tr[1] + 1] - ay;
+            double cx = uv[2 * tr[2]] - ax, cy = uv[2 * tr[2] + 1] - ay;
+            double det = bx * cy - cx * by;
+            if (det == 0) {
+                return false;
+            }
+            double px = u - ax, py = v - ay;
+            w[1] = (px * cy - cx * py) / det;
+            w[2] = (bx * py - px * by) / det;
+            w[0] = 1 - w[1] - w[2];
+            return true;
         }
     }
 }

@@ -22,10 +22,11 @@ import org.mobiface.core.mpeg4.MouthMetrics;
 
 /**
  * The quality bar of the default head's levels of detail (the simplification issue), for each way
- * of making them ({@link HeadLevelsTest}: as shipped; {@link HeadLevelsFitTest}: fitted; {@link
- * HeadLevelsSwapTest}: diagonals swapped; {@link HeadLevelsFitSwapTest}: both): every level keeps
- * the closures and contacts animation needs, and no triangle degenerates or turns over in any pose.
- * The levels are made once per class.
+ * of making them ({@link HeadLevelsTest}: as shipped, diagonals swapped; {@link
+ * HeadLevelsCollapseTest}: the collapses alone; {@link HeadLevelsFitTest}: fitted; {@link
+ * HeadLevelsFitSwapTest}: fitted, then swapped): every level keeps the closures and contacts
+ * animation needs, and no triangle degenerates or turns over in any pose. The levels are made once
+ * per class.
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 abstract class LevelChecks {
@@ -57,25 +58,41 @@ abstract class LevelChecks {
     }
 
     /**
-     * Per level, the worst pose of the shipped level and of this class's, as the report measures
-     * them ({@link #reported}); both are printed.
+     * Per level, the worst pose of the collapses alone ({@link HeadLevels#simplify}, what {@code
+     * simplify} makes by default) and of this class's level, as the report measures them ({@link
+     * #reported}); both are printed.
      */
-    double[][] reportedAgainstShipped() {
+    double[][] reportedAgainstCollapsed() {
         double[][] out = new double[HeadLevels.PAPER_LEVELS.length][];
         for (int i = 0; i < out.length; i++) {
             int n = HeadLevels.PAPER_LEVELS[i];
-            double shipped =
+            double collapsed =
                     reported(HeadLevels.tuckEyes(HeadLevels.simplify(master, n, true).mesh()));
-            out[i] = new double[] {shipped, reported(meshes.get(i))};
+            out[i] = new double[] {collapsed, reported(meshes.get(i))};
             System.out.printf(
                     java.util.Locale.ROOT,
-                    "%s: %d triangles, worst-pose Hausdorff %.3f %% shipped, %.3f %% here%n",
+                    "%s: %d triangles, worst-pose Hausdorff %.3f %% collapsed, %.3f %% here%n",
                     getClass().getSimpleName(),
                     n,
                     out[i][0],
                     out[i][1]);
         }
         return out;
+    }
+
+    /**
+     * At every level, this class's level is closer to the master than the collapses alone ({@code
+     * strictly}) or no farther, as the report measures ({@link #reportedAgainstCollapsed}, whose
+     * figures it returns).
+     */
+    double[][] assertCloserThanCollapsed(boolean strictly) {
+        double[][] d = reportedAgainstCollapsed();
+        for (int i = 0; i < d.length; i++) {
+            assertTrue(
+                    strictly ? d[i][1] < d[i][0] : d[i][1] <= d[i][0],
+                    HeadLevels.PAPER_LEVELS[i] + ": " + d[i][0] + " % collapsed, " + d[i][1]);
+        }
+        return d;
     }
 
     /**

@@ -21,9 +21,10 @@ import org.mobiface.core.mesh.MorphAwareSimplifier.Result;
  * {@link EdgeSwap}: on a tent (a ridge between two planes, finely triangulated) a level of four
  * vertices whose diagonal crosses the ridge gets the diagonal along it, in the neutral or, judged
  * morph-aware, in the pose that raises the ridge; a diagonal on a texture seam, or one whose swap
- * would turn a texture triangle over, stays. On the procedural face: only the triangles change (and
- * the normals, recomputed from them), each part keeps its count, no triangle turns over, the level
- * is no farther from the face, and the option swaps as {@link Result#swap} does.
+ * would turn a texture triangle over or move the texture, stays. On the procedural face: only the
+ * triangles change (and the normals, recomputed from them), each part keeps its count, no triangle
+ * turns over, the level is no farther from the face, and the option swaps as {@link Result#swap}
+ * does.
  */
 class EdgeSwapTest {
     // the level's corners: the ridge's ends A and B, the feet C and D
@@ -44,6 +45,11 @@ class EdgeSwapTest {
 
     /** The tent z = height (1 - |x|) over the diamond ABCD, each half cut into n² triangles. */
     static MorphMesh tent(double height, double raised, int n) {
+        return tent(height, raised, n, 0);
+    }
+
+    /** The tent with texture coordinates {@link #sheared} by {@code shear}. */
+    static MorphMesh tent(double height, double raised, int n, double shear) {
         List<float[]> points = new ArrayList<>();
         Map<String, Integer> index = new HashMap<>();
         List<Integer> tris = new ArrayList<>();
@@ -82,10 +88,23 @@ class EdgeSwapTest {
         }
         return model(
                 pos,
-                uvOf(pos),
+                sheared(pos, shear),
                 tris.stream().mapToInt(Integer::intValue).toArray(),
                 height,
                 raised);
+    }
+
+    /**
+     * Texture coordinates (x, y + k |y|): the texture stretched above CD (y = 0) and squeezed below
+     * it, linear on each side, so a level split along CD spreads it as the tent does and one split
+     * along AB does not.
+     */
+    static float[] sheared(float[] pos, double k) {
+        float[] uv = uvOf(pos);
+        for (int v = 0; v < uv.length / 2; v++) {
+            uv[2 * v + 1] += (float) (k * Math.abs(uv[2 * v + 1]));
+        }
+        return uv;
     }
 
     /** The level: corners A, B, C, D with the diagonal CD across the ridge. */
@@ -231,6 +250,27 @@ class EdgeSwapTest {
                         EdgeSwap.swap(full, crossing(0.5, 0, uv), true, origins(full, level)),
                         A,
                         B));
+    }
+
+    /**
+     * A low ridge along AB, but a texture laid out along CD: the swap to AB would follow the
+     * surface and move the texture (the level's point at a full vertex's texture coordinates 0.1
+     * from it, against 0.05 with CD), so it is refused; with the texture laid flat it is made.
+     */
+    @Test
+    void aSwapThatWouldMoveTheTextureIsRefused() {
+        MorphMesh full = tent(0.05, 0, 8, 0.5);
+        float[] corners = new float[12];
+        for (int v = 0; v < 4; v++) {
+            System.arraycopy(CORNERS[v], 0, corners, 3 * v, 3);
+        }
+        MorphMesh level = crossing(0.05, 0, sheared(corners, 0.5));
+        assertTrue(worst(full, level) > 1, "the ridge is cut: " + worst(full, level) + " %");
+        assertSame(level, EdgeSwap.swap(full, level, true, origins(full, level)));
+        assertSame(level, EdgeSwap.swap(full, level, false, origins(full, level)));
+        MorphMesh flat = tent(0.05, 0, 8);
+        MorphMesh out = EdgeSwap.swap(flat, crossing(0.05, 0, null), true, origins(flat, level));
+        assertTrue(hasEdge(out, A, B), "the flat texture lets it follow the ridge");
     }
 
     @Test
