@@ -129,8 +129,7 @@ public final class EdgeSwap {
             grids = new MeshDistance.TriangleGrid[poses.size()];
             fullTris = PoseDistances.triangles(full.base());
             double diag = Math.max(full.base().boundsDiagonal(), 1e-30);
-            // twice the levels' test's smallest cross product, 2e-10 d², squared (as LevelFit)
-            minCross2 = 16e-20 * diag * diag * diag * diag;
+            minCross2 = LevelFit.minCross2(diag);
             uv = b.texCoordsView(); // 2 per vertex, as Mesh requires
             fullUv = full.base().texCoordsView();
             fullUvs = new UvGrid[b.parts().size()];
@@ -470,17 +469,24 @@ public final class EdgeSwap {
                     size = Math.max(size, dd);
                 }
             }
+            boolean[] cornersMove = new boolean[errorPoses];
+            for (int k = 1; k < errorPoses; k++) {
+                cornersMove[k] = moves(k, q, Collections.emptyList());
+            }
+            float[] f0 = fullAt[0];
             double worstBefore = 0, worstAfter = 0;
             double[] w = new double[3];
             for (int v : g.near(uv, q)) {
-                float[] f0 = fullAt[0];
+                int[] in = inside(before, v, w);
+                if (in == null || w[0] < 0 || w[1] < 0 || w[2] < 0) {
+                    continue; // outside the quad's texture footprint
+                }
                 double x0 = f0[3 * v], y0 = f0[3 * v + 1], z0 = f0[3 * v + 2];
                 double far =
                         Math.min(
                                 distance2(p0, a, bb, c, x0, y0, z0),
                                 distance2(p0, bb, a, d, x0, y0, z0));
-                int[] in = inside(before, v, w);
-                if (far > size || in == null || w[0] < 0 || w[1] < 0 || w[2] < 0) {
+                if (far > size) {
                     continue;
                 }
                 double[] wb = w.clone();
@@ -489,7 +495,7 @@ public final class EdgeSwap {
                     return true; // the new triangles would have no texture where the old one had
                 }
                 for (int k = 0; k < errorPoses; k++) {
-                    if (k > 0 && !fullMoves[k][v] && !moves(k, q, Collections.emptyList())) {
+                    if (k > 0 && !fullMoves[k][v] && !cornersMove[k]) {
                         continue;
                     }
                     worstBefore = Math.max(worstBefore, deviation(k, in, wb, v));

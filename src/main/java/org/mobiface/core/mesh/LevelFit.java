@@ -402,8 +402,7 @@ public final class LevelFit {
             boolean[] moving,
             double diag) {
         boolean refused = false;
-        // twice the levels' test's smallest cross product, 2e-10 d² (squared: 16e-20 d⁴)
-        double minCross2 = 16e-20 * diag * diag * diag * diag;
+        double minCross2 = minCross2(diag);
         for (MeshPart part : b.parts()) {
             for (int t = 0; t < part.triangleCount(); t++) {
                 int[] c = {part.index(3 * t), part.index(3 * t + 1), part.index(3 * t + 2)};
@@ -437,6 +436,15 @@ public final class LevelFit {
             }
         }
         return refused;
+    }
+
+    /**
+     * The squared length below which a triangle's cross product counts as degenerate for the fit
+     * and the swap: twice the simplifier's ({@link MorphAwareSimplifier#DEGENERATE_AREA} × 2 ×
+     * diag², the levels' test), squared: 16e-20 diag⁴.
+     */
+    static double minCross2(double diag) {
+        return 16e-20 * diag * diag * diag * diag;
     }
 
     private static double[] cross(float[] pos, float[] delta, int[] c) {

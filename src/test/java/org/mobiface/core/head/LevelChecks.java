@@ -48,9 +48,21 @@ abstract class LevelChecks {
         return worstPose(m, samples, 3);
     }
 
-    /** Worst-pose Hausdorff as {@code simplify --report} measures it (20,000 samples, seed 1). */
+    /** {@link #reported} of the meshes measured so far (meshes do not change). */
+    private final Map<MorphMesh, Double> reportedOf = new java.util.IdentityHashMap<>();
+
+    /**
+     * Per paper level, {@link #reported} of the collapses alone: the same in every subclass (the
+     * default head is generated the same way each time), so measured once per test JVM.
+     */
+    private static double[] collapsedReported;
+
+    /**
+     * Worst-pose Hausdorff as {@code simplify --report} measures it (20,000 samples, seed 1);
+     * measured once per mesh.
+     */
     double reported(MorphMesh m) {
-        return worstPose(m, 20000, 1);
+        return reportedOf.computeIfAbsent(m, x -> worstPose(x, 20000, 1));
     }
 
     double worstPose(MorphMesh m, int samples, long seed) {
@@ -63,12 +75,11 @@ abstract class LevelChecks {
      * #reported}); both are printed.
      */
     double[][] reportedAgainstCollapsed() {
+        double[] collapsed = collapsedReported();
         double[][] out = new double[HeadLevels.PAPER_LEVELS.length][];
         for (int i = 0; i < out.length; i++) {
             int n = HeadLevels.PAPER_LEVELS[i];
-            double collapsed =
-                    reported(HeadLevels.tuckEyes(HeadLevels.simplify(master, n, true).mesh()));
-            out[i] = new double[] {collapsed, reported(meshes.get(i))};
+            out[i] = new double[] {collapsed[i], reported(meshes.get(i))};
             System.out.printf(
                     java.util.Locale.ROOT,
                     "%s: %d triangles, worst-pose Hausdorff %.3f %% collapsed, %.3f %% here%n",
@@ -78,6 +89,26 @@ abstract class LevelChecks {
                     out[i][1]);
         }
         return out;
+    }
+
+    private double[] collapsedReported() {
+        synchronized (LevelChecks.class) {
+            if (collapsedReported == null) {
+                double[] c = new double[HeadLevels.PAPER_LEVELS.length];
+                for (int i = 0; i < c.length; i++) {
+                    c[i] =
+                            reported(
+                                    HeadLevels.tuckEyes(
+                                            HeadLevels.simplify(
+                                                            master,
+                                                            HeadLevels.PAPER_LEVELS[i],
+                                                            true)
+                                                    .mesh()));
+                }
+                collapsedReported = c;
+            }
+            return collapsedReported;
+        }
     }
 
     /**
