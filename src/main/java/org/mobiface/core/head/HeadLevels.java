@@ -67,8 +67,12 @@ public final class HeadLevels {
 
     /**
      * Radius around the upper incisors' edge of the skin {@link #lipOverTeeth} keeps in the
-     * jaw-open poses (model units: 10 mm). At 6 mm the upper lip over the edge is a chord the edge
-     * pokes through at 304 triangles in viseme1.
+     * jaw-open poses (model units: 10 mm). At 6 mm the upper lip over the edge was a chord the edge
+     * poked through at 304 triangles in viseme1. In the swapped levels (24 December 2026) the teeth
+     * stay inside at every level that keeps them with the lower lip's f/v locks alone, and the
+     * levels at 922, 552 and 304 measure the same; at 193 the worst pose falls from 7.290 to 6.333
+     * % without these, but target-blind's falls to 5.079 %, ahead of it, so they stay ({@code
+     * ConstraintPrice}, test scope; docs/simplification.md, "What the animation constraints cost").
      */
     static final double UPPER_LIP_RADIUS = 0.010;
 
@@ -97,12 +101,28 @@ public final class HeadLevels {
             boolean morphAware,
             boolean interiorError,
             String... placedParts) {
+        return simplify(
+                master, triangles, morphAware, interiorError, lipOverTeeth(master), placedParts);
+    }
+
+    /**
+     * {@link #simplify(MorphMesh, int, boolean, boolean, String...)} with {@code lipLocks} (skin
+     * vertices of {@code master}) locked while the teeth are kept, instead of {@link
+     * #lipOverTeeth}'s: the shipped levels never take another set; {@code ConstraintPrice} (test
+     * scope) measures what the locks cost.
+     */
+    static MorphAwareSimplifier.Result simplify(
+            MorphMesh master,
+            int triangles,
+            boolean morphAware,
+            boolean interiorError,
+            int[] lipLocks,
+            String... placedParts) {
         List<String> present = new ArrayList<>();
         for (var part : master.base().parts()) {
             present.add(part.name());
         }
         List<String> drop = new ArrayList<>();
-        int[] lipLocks = lipOverTeeth(master);
         MorphAwareSimplifier.Result r =
                 run(master, triangles, morphAware, interiorError, drop, lipLocks, placedParts);
         MorphAwareSimplifier.Result best = r;
@@ -149,7 +169,7 @@ public final class HeadLevels {
     }
 
     /** The vertices of part {@code inner} inside the skin in every pose of {@code level}. */
-    private static java.util.Set<Integer> inEveryPose(MorphMesh level, String inner) {
+    static java.util.Set<Integer> inEveryPose(MorphMesh level, String inner) {
         java.util.Set<Integer> in = new java.util.TreeSet<>();
         MeshPart skin = level.base().part("skin");
         MeshPart q = level.base().part(inner);
@@ -337,6 +357,15 @@ public final class HeadLevels {
      * stay behind the lips in every pose. Empty when the head has no such point, target or skin.
      */
     static int[] lipOverTeeth(MorphMesh master) {
+        return lipOverTeeth(master, true);
+    }
+
+    /**
+     * {@link #lipOverTeeth(MorphMesh)}, or with {@code jawOpen} false the lower lip in f/v alone
+     * (what the upper lip's locks in the jaw-open poses add is measured by {@code ConstraintPrice},
+     * test scope).
+     */
+    static int[] lipOverTeeth(MorphMesh master, boolean jawOpen) {
         var fp = master.featurePoints().get("9.10");
         var chin = master.featurePoints().get("2.1");
         MorphTarget fv = master.target("viseme8");
@@ -346,7 +375,7 @@ public final class HeadLevels {
         }
         List<MorphTarget> poses = new ArrayList<>();
         poses.add(fv);
-        for (int t = 0; chin != null && t < master.targets().size(); t++) {
+        for (int t = 0; jawOpen && chin != null && t < master.targets().size(); t++) {
             // the chin lowered (-Y) by the target
             if (master.targets().get(t) != fv && -delta(master, t, chin.vertex(), 1) >= JAW_OPEN) {
                 poses.add(master.targets().get(t));
