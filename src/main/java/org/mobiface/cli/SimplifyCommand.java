@@ -129,8 +129,9 @@ final class SimplifyCommand implements Callable<Integer> {
             names = "--fit",
             description =
                     "After simplifying, move each level's vertices toward the model's surface in"
-                            + " every pose (least squares over samples of both surfaces; locked"
-                            + " vertices, feature points and closures stay; docs/simplification.md).")
+                            + " every pose (in the neutral with --target-blind; least squares over"
+                            + " samples of both surfaces; locked vertices, feature points and"
+                            + " closures stay; docs/simplification.md).")
     boolean fit;
 
     @Option(
@@ -236,7 +237,7 @@ final class SimplifyCommand implements Callable<Integer> {
                                                 .swapEdges(swap)
                                                 .build());
                 if (fit && isDefault) {
-                    r = HeadLevels.fitted(full, r);
+                    r = HeadLevels.fitted(full, r, !targetBlind);
                 }
                 if (swap && isDefault) {
                     r = r.swap(full, !targetBlind);

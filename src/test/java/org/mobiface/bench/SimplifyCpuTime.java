@@ -42,7 +42,7 @@ public final class SimplifyCpuTime {
             long t = mx.getCurrentThreadCpuTime();
             var r = HeadLevels.simplify(master, triangles, true, interior, placed);
             if (fit) {
-                r = HeadLevels.fitted(master, r);
+                r = HeadLevels.fitted(master, r, true);
             }
             if (swap) {
                 r.swap(master, true);

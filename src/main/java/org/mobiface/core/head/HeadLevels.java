@@ -144,18 +144,19 @@ public final class HeadLevels {
 
     /**
      * {@code r}, a level of {@code master}, with its vertices fitted to the master's surface in
-     * every pose ({@link MorphAwareSimplifier.Result#fit}), the teeth kept behind the skin: a tooth
-     * vertex the fit takes outside the skin in some pose stays where the simplifier left it (and
-     * the fit is solved again), and if that does not keep every tooth inside, the level is left
-     * unfitted. Tuck the eyes afterwards ({@link #tuckEyes}).
+     * every pose ({@link MorphAwareSimplifier.Result#fit}; in the neutral where {@code morphAware}
+     * is false, as a target-blind level is made), the teeth kept behind the skin: a tooth vertex
+     * the fit takes outside the skin in some pose stays where the simplifier left it (and the fit
+     * is solved again), and if that does not keep every tooth inside, the level is left unfitted.
+     * Tuck the eyes afterwards ({@link #tuckEyes}).
      */
     public static MorphAwareSimplifier.Result fitted(
-            MorphMesh master, MorphAwareSimplifier.Result r) {
+            MorphMesh master, MorphAwareSimplifier.Result r, boolean morphAware) {
         java.util.Set<Integer> inside = inEveryPose(r.mesh(), TEETH);
         java.util.TreeSet<Integer> fixed = new java.util.TreeSet<>();
         for (int round = 0; round < 4; round++) {
             MorphAwareSimplifier.Result f =
-                    r.fit(master, fixed.stream().mapToInt(Integer::intValue).toArray());
+                    r.fit(master, morphAware, fixed.stream().mapToInt(Integer::intValue).toArray());
             java.util.Set<Integer> out = new java.util.TreeSet<>(inside);
             out.removeAll(inEveryPose(f.mesh(), TEETH));
             if (out.isEmpty()) {

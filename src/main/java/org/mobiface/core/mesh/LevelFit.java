@@ -17,10 +17,11 @@ import java.util.Random;
  * <p>Half-edge collapse keeps every vertex where the full model had one, so a coarse convex region
  * is a set of chords inside the surface. With the level's connectivity fixed, each iteration
  * projects samples of each full part onto the level's part of the same name, and samples of the
- * level's part onto the full one, in the neutral and in every pose (a vertex's position in pose p
- * is its base position plus its unchanged delta, so the unknowns are the base positions), and
- * solves the linear least-squares problem for the base positions: Σ over the samples of the squared
- * distance between the sample and its projection, plus a spring on every edge.
+ * level's part onto the full one, in the neutral and in every pose (in the neutral alone for a
+ * target-blind level; a vertex's position in pose p is its base position plus its unchanged delta,
+ * so the unknowns are the base positions), and solves the linear least-squares problem for the base
+ * positions: Σ over the samples of the squared distance between the sample and its projection, plus
+ * a spring on every edge.
  *
  * <p>What stays: the vertices the caller fixes (the simplifier's locks), every feature point, every
  * vertex that meets a vertex at another position in some pose (closures and contacts: moving one
@@ -61,8 +62,13 @@ public final class LevelFit {
      * @param origin per level vertex, the full model's vertex it was (-1 or shorter where there is
      *     none): a triangle's facing is judged against the full model's normals at its corners'
      *     origins in each pose, as the simplifier judges it, else against the level's own normals
+     * @param allPoses true: the samples are projected in the neutral and every pose; false: in the
+     *     neutral only (a target-blind level, fitted blind to the targets as it was ranked). The
+     *     refusals (degenerate or turned triangles) and the contacts that stay are judged in every
+     *     pose either way, as the simplifier's checks are.
      */
-    public static MorphMesh fit(MorphMesh full, MorphMesh level, boolean[] fixed, int[] origin) {
+    public static MorphMesh fit(
+            MorphMesh full, MorphMesh level, boolean[] fixed, int[] origin, boolean allPoses) {
         Objects.requireNonNull(full, "full");
         Objects.requireNonNull(fixed, "fixed");
         Objects.requireNonNull(origin, "origin");
@@ -88,7 +94,7 @@ public final class LevelFit {
                 }
             }
             if (fp != null) {
-                parts.add(new Part(lp, fp, poses));
+                parts.add(new Part(lp, fp, allPoses ? poses : poses.subList(0, 1)));
             }
         }
         for (int v = 0; v < nv; v++) {

@@ -298,9 +298,10 @@ public final class MorphAwareSimplifier {
 
             /**
              * After the collapses, move the result's vertices toward the input's surface in every
-             * pose ({@link LevelFit}: the connectivity, texture coordinates and position deltas
-             * stay, the normals are recomputed; locked vertices, feature points, closures and
-             * contacts do not move). Off by default.
+             * pose (in the neutral only when {@link #morphAware} is off; the moves are checked in
+             * every pose either way) ({@link LevelFit}: the connectivity, texture coordinates and
+             * position deltas stay, the normals are recomputed; locked vertices, feature points,
+             * closures and contacts do not move). Off by default.
              */
             public Builder fitPositions(boolean on) {
                 this.fitPositions = on;
@@ -409,16 +410,17 @@ public final class MorphAwareSimplifier {
         }
 
         /**
-         * This result with its mesh fitted to {@code input}'s surface ({@link LevelFit}), the
-         * vertices the simplifier locked (and those in {@code alsoFixed}, new indices) staying
-         * where they are. {@code input} is the model this result was simplified from.
+         * This result with its mesh fitted to {@code input}'s surface ({@link LevelFit}) in every
+         * pose ({@code morphAware}) or in the neutral only, the vertices the simplifier locked (and
+         * those in {@code alsoFixed}, new indices) staying where they are. {@code input} is the
+         * model this result was simplified from.
          */
-        public Result fit(MorphMesh input, int... alsoFixed) {
+        public Result fit(MorphMesh input, boolean morphAware, int... alsoFixed) {
             boolean[] fixed = Arrays.copyOf(locked, mesh.base().vertexCount());
             for (int v : alsoFixed) {
                 fixed[v] = true;
             }
-            return with(LevelFit.fit(input, mesh, fixed, origins()));
+            return with(LevelFit.fit(input, mesh, fixed, origins(), morphAware));
         }
 
         /**
@@ -612,7 +614,7 @@ public final class MorphAwareSimplifier {
                         collapses.largestError,
                         note);
         if (options.fitPositions) {
-            result = result.fit(mesh);
+            result = result.fit(mesh, options.morphAware);
         }
         return options.swapEdges ? result.swap(mesh, options.morphAware) : result;
     }

@@ -142,7 +142,11 @@ public final class ConstraintPrice {
                 input = new MorphMesh(master.base(), master.targets(), List.of());
                 r = HeadLevels.simplify(input, triangles, aware);
                 if (base.endsWith("-fit")) {
-                    r = r.fit(input); // without HeadLevels.fitted's teeth guard, a constraint too
+                    r =
+                            r.fit(
+                                    input,
+                                    aware); // without HeadLevels.fitted's teeth guard, a constraint
+                    // too
                 }
             }
             default -> throw new IllegalArgumentException("unknown variant " + variant);

@@ -7,13 +7,13 @@ import org.mobiface.core.mesh.MorphMesh;
 /**
  * The levels {@code simplify --fit --swap} makes (fitted, then their diagonals swapped, as the
  * command does; eyes tucked) pass every {@link LevelChecks} check and are closer to the master than
- * the collapses alone at every level. (Target-blind made the same way is ahead at 193, 5.067
- * against 5.695 %: docs/simplification.md, "Swapping, measured".)
+ * the collapses alone at every level. (Target-blind made the same way, fitted in the neutral, is
+ * ahead at 193, 5.344 against 5.695 %: docs/simplification.md, "Swapping, measured".)
  */
 class HeadLevelsFitSwapTest extends LevelChecks {
     @Override
     MorphAwareSimplifier.Result make(MorphMesh master, int n, boolean morphAware) {
-        return HeadLevels.fitted(master, HeadLevels.simplify(master, n, morphAware))
+        return HeadLevels.fitted(master, HeadLevels.simplify(master, n, morphAware), morphAware)
                 .swap(master, morphAware);
     }
 

@@ -7,12 +7,13 @@ import org.mobiface.core.mesh.MorphMesh;
 /**
  * The levels {@code simplify --fit} makes ({@link HeadLevels#fitted}, eyes tucked) pass every
  * {@link LevelChecks} check, and are closer to the master than the unfitted ones at every level.
- * (Fitted both, target-blind is ahead of morph-aware at 922: docs/simplification.md.)
+ * (Fitted both, target-blind in the neutral, target-blind is ahead of morph-aware at 922, 1.292
+ * against 1.432 %: docs/simplification.md.)
  */
 class HeadLevelsFitTest extends LevelChecks {
     @Override
     MorphAwareSimplifier.Result make(MorphMesh master, int n, boolean morphAware) {
-        return HeadLevels.fitted(master, HeadLevels.simplify(master, n, morphAware));
+        return HeadLevels.fitted(master, HeadLevels.simplify(master, n, morphAware), morphAware);
     }
 
     /*

@@ -32,7 +32,7 @@ class LevelFitTest {
     static void simplifyAndFit() {
         face = ProceduralFace.build();
         plain = face.levels(LEVELS);
-        plain.forEach((n, r) -> fitted.put(n, r.fit(face.mesh)));
+        plain.forEach((n, r) -> fitted.put(n, r.fit(face.mesh, true)));
     }
 
     private static List<PoseDistances.Pose> measure(Result r) {
@@ -192,10 +192,10 @@ class LevelFitTest {
         }
         assertArrayEquals(
                 r.mesh().base().positionsView(),
-                r.fit(face.mesh, all).mesh().base().positionsView());
+                r.fit(face.mesh, true, all).mesh().base().positionsView());
         assertArrayEquals(
                 fitted.get(304).mesh().base().positionsView(),
-                r.fit(face.mesh).mesh().base().positionsView());
+                r.fit(face.mesh, true).mesh().base().positionsView());
     }
 
     @Test
@@ -207,6 +207,41 @@ class LevelFitTest {
                         Options.builder().targetTriangles(304).fitPositions(true).build());
         assertArrayEquals(
                 fitted.get(304).mesh().base().positionsView(), r.mesh().base().positionsView());
+    }
+
+    /**
+     * Fitted blind to the targets, as a target-blind level is ({@code morphAware} false), the
+     * samples are projected in the neutral alone: the neutral comes closer than with every pose,
+     * the worst pose's RMS does not, and no triangle turns over in any pose (the refusals still
+     * judge every pose); the option fits a target-blind level so.
+     */
+    @Test
+    void aTargetBlindFitFitsTheNeutral() {
+        for (int n : LEVELS) {
+            Result blind = plain.get(n).fit(face.mesh, false);
+            List<PoseDistances.Pose> b = measure(blind);
+            List<PoseDistances.Pose> a = measure(fitted.get(n));
+            assertTrue(
+                    b.get(0).rmsPercent() < a.get(0).rmsPercent(),
+                    n + ": base RMS " + b.get(0).rmsPercent() + " vs " + a.get(0).rmsPercent());
+            assertTrue(worstRms(a) < worstRms(b), n + ": worst pose RMS");
+            ProceduralFace.assertNoTriangleTurnsOver(blind.mesh(), n + " fitted blind");
+        }
+        Result blind =
+                MorphAwareSimplifier.simplify(
+                        face.mesh,
+                        Options.builder()
+                                .targetTriangles(304)
+                                .morphAware(false)
+                                .fitPositions(true)
+                                .build());
+        Result collapsed =
+                MorphAwareSimplifier.simplify(
+                        face.mesh,
+                        Options.builder().targetTriangles(304).morphAware(false).build());
+        assertArrayEquals(
+                collapsed.fit(face.mesh, false).mesh().base().positionsView(),
+                blind.mesh().base().positionsView());
     }
 
     private static double distance(float[] p, int u, int v) {
