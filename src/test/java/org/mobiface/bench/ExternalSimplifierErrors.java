@@ -296,7 +296,8 @@ public final class ExternalSimplifierErrors {
         return new MorphMesh(simplified, targets, List.of());
     }
 
-    private static int positive(String option, String value) {
+    /** {@code value} as a positive int, else one line naming {@code option} (a user error). */
+    public static int positive(String option, String value) {
         try {
             int v = Integer.parseInt(value.trim());
             if (v > 0) {

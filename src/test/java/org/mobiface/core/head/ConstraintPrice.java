@@ -4,6 +4,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import java.util.TreeSet;
+import org.mobiface.bench.ExternalSimplifierErrors;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphAwareSimplifier;
@@ -62,12 +63,12 @@ public final class ConstraintPrice {
                 }
                 String v = args[++i];
                 switch (a) {
-                    case "--samples" -> samples = positive("--samples", v);
+                    case "--samples" -> samples = ExternalSimplifierErrors.positive("--samples", v);
                     case "--level" -> {
                         String[] s = v.split(",");
                         levels = new int[s.length];
                         for (int k = 0; k < s.length; k++) {
-                            levels[k] = positive("--level", s[k]);
+                            levels[k] = ExternalSimplifierErrors.positive("--level", s[k]);
                         }
                     }
                     case "--variants" -> {
@@ -166,17 +167,5 @@ public final class ConstraintPrice {
         }
         out.removeAll(HeadLevels.inEveryPose(m, inner));
         return out;
-    }
-
-    private static int positive(String option, String value) {
-        try {
-            int v = Integer.parseInt(value.trim());
-            if (v > 0) {
-                return v;
-            }
-        } catch (NumberFormatException e) {
-            // the message below
-        }
-        throw InvalidInputException.of(option, "expected a positive integer, got '" + value + "'");
     }
 }
