@@ -133,7 +133,7 @@ public final class SimplifierComparison {
      * PoseDistances#measure}, seed 1, the first of equally far ones): every row of issue 15's
      * tables is measured by this, so they compare.
      */
-    static PoseDistances.Pose worstPose(MorphMesh master, MorphMesh level, int samples) {
+    public static PoseDistances.Pose worstPose(MorphMesh master, MorphMesh level, int samples) {
         List<PoseDistances.Pose> poses = PoseDistances.measure(master, level, samples, 1);
         PoseDistances.Pose worst = poses.get(0);
         for (PoseDistances.Pose p : poses) {

@@ -5,6 +5,7 @@ import java.util.Locale;
 import java.util.Set;
 import java.util.TreeSet;
 import org.mobiface.bench.ExternalSimplifierErrors;
+import org.mobiface.bench.SimplifierComparison;
 import org.mobiface.core.InvalidInputException;
 import org.mobiface.core.mesh.MeshPart;
 import org.mobiface.core.mesh.MorphAwareSimplifier;
@@ -96,12 +97,7 @@ public final class ConstraintPrice {
                 for (String variant : variants) {
                     MorphAwareSimplifier.Result r = level(master, n, variant);
                     MorphMesh m = HeadLevels.tuckEyes(r.mesh());
-                    PoseDistances.Pose worst = null;
-                    for (PoseDistances.Pose p : PoseDistances.measure(master, m, samples, 1)) {
-                        if (worst == null || p.hausdorffPercent() > worst.hausdorffPercent()) {
-                            worst = p;
-                        }
-                    }
+                    PoseDistances.Pose worst = SimplifierComparison.worstPose(master, m, samples);
                     System.out.printf(
                             Locale.ROOT,
                             "| %d | %s | %d | %d | %s | %.3f | %d / %d |%n",
@@ -143,11 +139,8 @@ public final class ConstraintPrice {
                 input = new MorphMesh(master.base(), master.targets(), List.of());
                 r = HeadLevels.simplify(input, triangles, aware);
                 if (base.endsWith("-fit")) {
-                    r =
-                            r.fit(
-                                    input,
-                                    aware); // without HeadLevels.fitted's teeth guard, a constraint
-                    // too
+                    // without HeadLevels.fitted's teeth guard, which is a constraint too
+                    r = r.fit(input, aware);
                 }
             }
             default -> throw new IllegalArgumentException("unknown variant " + variant);
